@@ -1,0 +1,1 @@
+"""build_fmu: hull -> coefficients -> CasADi C code -> modelDescription.xml -> compile -> .fmu"""
