@@ -1,0 +1,408 @@
+"""Radiation memory of the Cummins equation as a fitted state-space model.
+
+The Cummins equation writes the radiation force of a linear ship as
+
+    F_rad(t) = -A_inf nu'(t) - mu(t),        mu(t) = int_0^t K(t - tau) nu(tau) dtau,
+
+with nu the velocity, A_inf the infinite-frequency added mass and K the retardation kernel.
+Its Fourier transform follows from the frequency-dependent added mass A(w) and damping B(w):
+
+    K(iw) = B(w) + i w (A(w) - A_inf).
+
+Frequency-domain identification (Perez & Fossen, "A Matlab toolbox for parametric
+identification of radiation-force models of ships and offshore structures", MIC 30(1), 2009):
+for each significant pair (i, j) a rational K(s) = P(s)/Q(s) is fitted, with Q monic of degree
+n, P of degree n - 1 (relative degree 1: K(iw) -> 0 as w -> inf) and P(0) = 0 (a zero at
+s = 0: the memory does not act on a constant velocity). The fit is
+
+1. linearised least squares (Levy) on  P(s_k) - K_k Q(s_k) = 0, iteratively re-weighted by
+   1/|Q_prev(s_k)| (Sanathanan-Koerner) so that it converges to the true output-error fit;
+   frequency and magnitude are normalised first for conditioning;
+2. made stable by reflecting any pole with Re >= 0 into the left half-plane, then P refitted
+   by linear least squares with Q fixed (an output-error fit, no longer a weighted one);
+3. for diagonal pairs, checked for passivity (Re K(iw) >= 0 on a dense logarithmic grid from
+   w_min/10 to 10 w_max plus the data); if violated, the output vector C of the realisation is
+   re-optimised (the fit is linear in C): least squares on the data subject to
+   Re K(iw_k) >= 0 on the dense grid and K(0) = 0 (SLSQP). Off-diagonal pairs need not be
+   passive on their own and are only reported.
+
+The order n is chosen automatically: the smallest n in [2, max_order] whose normalised error
+||K_fit - K||_2 / ||K||_2 over the data is below `tol`; if none is, the order with the least
+error. If A_inf is not given it is estimated by the same linearised fit of
+F(s) = B + i w A = A_inf s + R(s)/Q(s) (R of degree n, R(0) = 0); A_inf is the leading
+coefficient, and K is then fitted with it.
+
+The result is one realisation (A_r, B_r, C_r) per pair (x' = A_r x + B_r nu_j, mu_i += C_r x),
+balanced for conditioning, and a block state space of the whole 6x6 radiation force.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.linalg
+import scipy.optimize
+import scipy.signal
+
+from seakeep_model.errors import SeakeepError
+
+DEFAULT_TOL = 0.02  # normalised L2 fit error that stops the order search
+DEFAULT_MAX_ORDER = 10
+DEFAULT_THRESHOLD = 1e-3  # pairs with |K_ij| below this fraction of sqrt(|K_ii||K_jj|) are dropped
+
+
+@dataclass(frozen=True)
+class KernelFit:
+    """One fitted retardation kernel K_ij(s) = c^T (sI - a)^-1 b (SI units of B_ij).
+
+    Attributes:
+        i, j: DOF indices (force i, velocity j); -1 for a fit not tied to a pair.
+        order: number of states n.
+        a, b, c: realisation, shapes (n, n), (n,), (n,).
+        a_inf: the infinite-frequency added mass used (given or estimated).
+        a_inf_estimated: True if a_inf was estimated from the data.
+        error: normalised L2 error ||K_fit - K||/||K|| over the data frequencies.
+        min_real: min over the dense grid of Re K_fit(iw) / max|K| (diagonal: >= 0 is passive).
+        passivity_enforced: True if C was re-optimised to make Re K >= 0.
+    """
+
+    i: int
+    j: int
+    order: int
+    a: np.ndarray
+    b: np.ndarray
+    c: np.ndarray
+    a_inf: float
+    a_inf_estimated: bool
+    error: float
+    min_real: float
+    passivity_enforced: bool
+
+    def kernel(self, omega: np.ndarray) -> np.ndarray:
+        """K_fit(i w) at frequencies omega (rad/s), complex array like omega."""
+        return _frequency_response(self.a, self.b, self.c, np.asarray(omega, dtype=float))
+
+    @property
+    def poles(self) -> np.ndarray:
+        return np.linalg.eigvals(self.a)
+
+    def added_mass(self, omega: np.ndarray) -> np.ndarray:
+        """A(w) implied by the fit: A_inf + Im K_fit(iw) / w."""
+        w = np.asarray(omega, dtype=float)
+        return self.a_inf + self.kernel(w).imag / w
+
+    def damping(self, omega: np.ndarray) -> np.ndarray:
+        """B(w) implied by the fit: Re K_fit(iw)."""
+        return self.kernel(omega).real
+
+
+@dataclass(frozen=True)
+class RadiationStateSpace:
+    """Block state space of the 6x6 radiation memory: x' = a x + b nu, mu = c x.
+
+    Attributes:
+        a: (nr, nr) block-diagonal state matrix (1/s).
+        b: (nr, 6) input matrix (velocity of each DOF).
+        c: (6, nr) output matrix (memory force/moment of each DOF).
+        fits: the fitted pairs, in the order of their state blocks.
+        a_inf: (6, 6) infinite-frequency added mass used by the fits.
+    """
+
+    a: np.ndarray
+    b: np.ndarray
+    c: np.ndarray
+    fits: tuple[KernelFit, ...]
+    a_inf: np.ndarray
+    dropped: tuple[tuple[int, int], ...] = field(default=())
+
+    @property
+    def n_states(self) -> int:
+        return self.a.shape[0]
+
+    def kernel(self, omega: np.ndarray) -> np.ndarray:
+        """K(iw) of the assembled model, shape (W, 6, 6)."""
+        w = np.atleast_1d(np.asarray(omega, dtype=float))
+        out = np.zeros((len(w), 6, 6), dtype=complex)
+        for f in self.fits:
+            out[:, f.i, f.j] += f.kernel(w)
+        return out
+
+    def info(self) -> dict:
+        """Fit orders, errors and passivity per pair, for reports and the FMU docs."""
+        return {
+            "n_states": self.n_states,
+            "pairs": [
+                {
+                    "i": f.i,
+                    "j": f.j,
+                    "order": f.order,
+                    "error": float(f.error),
+                    "min_real_normalised": float(f.min_real),
+                    "passivity_enforced": f.passivity_enforced,
+                    "a_inf": float(f.a_inf),
+                    "a_inf_estimated": f.a_inf_estimated,
+                    "max_pole_real": float(np.max(f.poles.real)),
+                }
+                for f in self.fits
+            ],
+            "dropped_pairs": [list(p) for p in self.dropped],
+        }
+
+
+def _frequency_response(a: np.ndarray, b: np.ndarray, c: np.ndarray, w: np.ndarray) -> np.ndarray:
+    n = a.shape[0]
+    eye = np.eye(n)
+    flat = np.ravel(w)
+    out = np.array([c @ np.linalg.solve(1j * wk * eye - a, b) for wk in flat], dtype=complex)
+    return out.reshape(np.shape(w))
+
+
+def _vander(s: np.ndarray, powers: range) -> np.ndarray:
+    return np.stack([s**m for m in powers], axis=1)
+
+
+def _sk_fit(s: np.ndarray, data: np.ndarray, n: int, num_powers: range, iterations: int = 30):
+    """Sanathanan-Koerner fit data ~ N(s)/Q(s), Q monic of degree n, N with the given powers.
+
+    Returns (num_coeffs indexed like num_powers, q_coeffs q_0..q_{n-1}) in normalised units.
+    """
+    weights = np.ones(len(s))
+    vn = _vander(s, num_powers)
+    vq = _vander(s, range(n))
+    q = None
+    for _ in range(iterations):
+        lhs = np.concatenate([vn, -data[:, None] * vq], axis=1) * weights[:, None]
+        rhs = data * s**n * weights
+        lhs_r = np.concatenate([lhs.real, lhs.imag])
+        rhs_r = np.concatenate([rhs.real, rhs.imag])
+        sol, *_ = np.linalg.lstsq(lhs_r, rhs_r, rcond=None)
+        q_new = sol[len(num_powers) :]
+        qs = s**n + vq @ q_new
+        weights = 1.0 / np.maximum(np.abs(qs), 1e-12)
+        if q is not None and np.allclose(q_new, q, rtol=1e-10, atol=1e-12):
+            q = q_new
+            break
+        q = q_new
+    return sol[: len(num_powers)], q
+
+
+def _stable_denominator(q: np.ndarray) -> np.ndarray:
+    """Monic Q (highest power first) with its unstable/marginal roots reflected to Re < 0."""
+    roots = np.roots(np.concatenate([[1.0], q[::-1]]))
+    re = roots.real
+    small = 1e-6 * max(np.max(np.abs(roots)), 1e-12)
+    re = np.where(re >= -small, -np.maximum(np.abs(re), small), re)
+    return np.real(np.poly(re + 1j * roots.imag))
+
+
+def _refit_numerator(s: np.ndarray, data: np.ndarray, den: np.ndarray, num_powers: range):
+    """Linear least-squares numerator (powers num_powers) for a fixed denominator (high first)."""
+    qs = np.polyval(den, s)
+    basis = _vander(s, num_powers) / qs[:, None]
+    lhs = np.concatenate([basis.real, basis.imag])
+    rhs = np.concatenate([data.real, data.imag])
+    sol, *_ = np.linalg.lstsq(lhs, rhs, rcond=None)
+    num = np.zeros(max(num_powers) + 1)
+    num[list(num_powers)] = sol
+    return num[::-1]  # highest power first
+
+
+def _balanced(a: np.ndarray, b: np.ndarray, c: np.ndarray):
+    _, (sc, _perm) = scipy.linalg.matrix_balance(a, permute=False, separate=True)
+    d = sc.astype(float)
+    a_b = (a * d[None, :]) / d[:, None]  # D^-1 A D
+    return a_b, b / d, c * d
+
+
+def _state_space(num: np.ndarray, den: np.ndarray, w_ref: float, scale: float):
+    a, b, c, d = scipy.signal.tf2ss(num, den)
+    if abs(float(np.ravel(d)[0])) > 1e-9 * max(np.max(np.abs(c)), 1e-300):
+        raise RuntimeError("radiation fit is not strictly proper")
+    return _balanced(a * w_ref, b[:, 0] * w_ref, c[0] * scale)
+
+
+def _dense_grid(omega: np.ndarray) -> np.ndarray:
+    lo, hi = omega[0] / 10.0, omega[-1] * 10.0
+    return np.unique(np.concatenate([np.geomspace(lo, hi, 400), omega]))
+
+
+def _enforce_passivity(a, b, c, omega, k_data, dense):
+    """Re-optimise c: least squares on the data s.t. Re K >= 0 on `dense` and K(0) = 0."""
+    n = a.shape[0]
+    eye = np.eye(n)
+    phi_d = np.array([np.linalg.solve(1j * w * eye - a, b) for w in omega])  # K = phi @ c
+    phi_g = np.array([np.linalg.solve(1j * w * eye - a, b) for w in dense]).real
+    phi_0 = -np.linalg.solve(a, b)
+    scale = np.max(np.abs(k_data))
+    lhs = np.concatenate([phi_d.real, phi_d.imag])
+    rhs = np.concatenate([k_data.real, k_data.imag]) / scale
+    cs = c / scale
+    colscale = np.maximum(np.abs(cs), 1e-12)
+
+    def obj(z):
+        r = lhs @ (z * colscale) - rhs
+        return float(r @ r)
+
+    def grad(z):
+        r = lhs @ (z * colscale) - rhs
+        return 2.0 * (lhs.T @ r) * colscale
+
+    cons = [
+        {"type": "ineq", "fun": lambda z: phi_g @ (z * colscale),
+         "jac": lambda z: phi_g * colscale},
+        {"type": "eq", "fun": lambda z: np.array([phi_0 @ (z * colscale)]),
+         "jac": lambda z: (phi_0 * colscale)[None, :]},
+    ]
+    res = scipy.optimize.minimize(obj, np.ones(n), jac=grad, constraints=cons, method="SLSQP",
+                                  options={"maxiter": 500, "ftol": 1e-14})
+    return res.x * colscale * scale
+
+
+def _fit_order(omega, added_mass, damping, n, w_ref, scale, a_inf_fixed):
+    """One fit of order n. Returns (a, b, c, a_inf, k_used, error)."""
+    s = 1j * omega / w_ref
+    a_inf = a_inf_fixed
+    if a_inf is None:
+        f_data = (damping + 1j * omega * added_mass) / scale
+        r, _q = _sk_fit(s, f_data, n, range(1, n + 2))
+        a_inf = float(r[-1]) * scale / w_ref
+    k_used = k_from(added_mass, damping, omega, a_inf)
+    kn = k_used / scale
+    _p, q = _sk_fit(s, kn, n, range(1, n))
+    den = _stable_denominator(q)
+    num = _refit_numerator(s, kn, den, range(1, n))
+    a, b, c = _state_space(num, den, w_ref, scale)
+    err = _error(_frequency_response(a, b, c, omega), k_used)
+    return a, b, c, a_inf, k_used, err
+
+
+def k_from(added_mass, damping, omega, a_inf):
+    """K(iw) = B(w) + i w (A(w) - A_inf)."""
+    return damping + 1j * omega * (added_mass - a_inf)
+
+
+def _error(k_fit: np.ndarray, k_data: np.ndarray) -> float:
+    norm = np.linalg.norm(k_data)
+    return float(np.linalg.norm(k_fit - k_data) / norm) if norm > 0 else 0.0
+
+
+def fit_kernel(
+    omega: np.ndarray,
+    added_mass: np.ndarray,
+    damping: np.ndarray,
+    a_inf: float | None = None,
+    *,
+    tol: float = DEFAULT_TOL,
+    max_order: int = DEFAULT_MAX_ORDER,
+    diagonal: bool = True,
+    pair: tuple[int, int] = (-1, -1),
+) -> KernelFit:
+    """Fit the retardation kernel of one pair from A(w) (kg...) and B(w) (N s/m...).
+
+    omega: (W,) increasing rad/s > 0, at least 4 points. a_inf: given A_inf, or None to estimate.
+    diagonal: check and enforce passivity (Re K >= 0). Returns a stable KernelFit.
+    """
+    w = np.asarray(omega, dtype=float)
+    am = np.asarray(added_mass, dtype=float)
+    bd = np.asarray(damping, dtype=float)
+    if w.ndim != 1 or len(w) < 4 or np.any(np.diff(w) <= 0) or np.any(w <= 0):
+        raise SeakeepError("radiation fit: omega must be an increasing grid of >= 4 values > 0")
+    if am.shape != w.shape or bd.shape != w.shape:
+        raise SeakeepError("radiation fit: added_mass and damping must have the shape of omega")
+    if not (np.all(np.isfinite(am)) and np.all(np.isfinite(bd))):
+        raise SeakeepError("radiation fit: added mass or damping contains NaN or Inf")
+    if max_order < 2:
+        raise SeakeepError("radiation fit: max_order must be >= 2")
+    w_ref = float(np.sqrt(w[0] * w[-1]))
+    k_guess = k_from(am, bd, w, am[-1] if a_inf is None else a_inf)
+    scale = float(np.max(np.abs(k_guess))) or 1.0
+    dense = _dense_grid(w)
+    best = None
+    for n in range(2, max_order + 1):
+        try:
+            a, b, c, a_inf_used, k_used, err = _fit_order(w, am, bd, n, w_ref, scale, a_inf)
+        except (np.linalg.LinAlgError, RuntimeError, ValueError):
+            continue
+        kmax = float(np.max(np.abs(k_used))) or 1.0
+        min_real = float(np.min(_frequency_response(a, b, c, dense).real)) / kmax
+        enforced = False
+        if diagonal and min_real < 0.0:
+            c = _enforce_passivity(a, b, c, w, k_used, dense)
+            enforced = True
+            min_real = float(np.min(_frequency_response(a, b, c, dense).real)) / kmax
+            err = _error(_frequency_response(a, b, c, w), k_used)
+        cand = (n, a, b, c, a_inf_used, err, min_real, enforced)
+        if best is None or err < best[5] - 1e-12:
+            best = cand
+        if err < tol:
+            best = cand
+            break
+    if best is None:
+        raise SeakeepError(f"radiation fit of pair {pair}: no order converged")
+    n, a, b, c, a_inf_used, err, min_real, enforced = best
+    return KernelFit(
+        i=pair[0], j=pair[1], order=n, a=a, b=b, c=c, a_inf=float(a_inf_used),
+        a_inf_estimated=a_inf is None, error=err, min_real=min_real, passivity_enforced=enforced,
+    )
+
+
+def fit_radiation(
+    omega: np.ndarray,
+    added_mass: np.ndarray,
+    damping: np.ndarray,
+    added_mass_inf: np.ndarray | None = None,
+    *,
+    tol: float = DEFAULT_TOL,
+    max_order: int = DEFAULT_MAX_ORDER,
+    threshold: float = DEFAULT_THRESHOLD,
+) -> RadiationStateSpace:
+    """Fit all significant pairs of (W, 6, 6) zero-speed A(w), B(w) and assemble a block model.
+
+    A pair (i, j) is fitted when max_w |K_ij| >= threshold * sqrt(max|K_ii| max|K_jj|) (and the
+    diagonals are non-zero); others are dropped (listed in `dropped`).
+    """
+    w = np.asarray(omega, dtype=float)
+    am = np.asarray(added_mass, dtype=float)
+    bd = np.asarray(damping, dtype=float)
+    if am.shape != (len(w), 6, 6) or bd.shape != (len(w), 6, 6):
+        raise SeakeepError("radiation fit: added_mass and damping must have shape (W, 6, 6)")
+    a_inf_all = None if added_mass_inf is None else np.asarray(added_mass_inf, dtype=float)
+    ref_inf = am[-1] if a_inf_all is None else a_inf_all
+    mag = np.max(np.abs(bd + 1j * w[:, None, None] * (am - ref_inf[None])), axis=0)
+    fits: list[KernelFit] = []
+    dropped: list[tuple[int, int]] = []
+    for i in range(6):
+        for j in range(6):
+            ref = np.sqrt(mag[i, i] * mag[j, j])
+            if mag[i, j] == 0.0 or ref == 0.0 or mag[i, j] < threshold * ref:
+                if mag[i, j] > 0.0:
+                    dropped.append((i, j))
+                continue
+            fits.append(
+                fit_kernel(
+                    w, am[:, i, j], bd[:, i, j],
+                    None if a_inf_all is None else float(a_inf_all[i, j]),
+                    tol=tol, max_order=max_order, diagonal=(i == j), pair=(i, j),
+                )
+            )
+    return assemble(fits, dropped)
+
+
+def assemble(fits: list[KernelFit], dropped=()) -> RadiationStateSpace:
+    """Block-diagonal state space of a list of pair fits."""
+    nr = sum(f.order for f in fits)
+    a = np.zeros((nr, nr))
+    b = np.zeros((nr, 6))
+    c = np.zeros((6, nr))
+    a_inf = np.zeros((6, 6))
+    k = 0
+    for f in fits:
+        sl = slice(k, k + f.order)
+        a[sl, sl] = f.a
+        b[sl, f.j] = f.b
+        c[f.i, sl] = f.c
+        a_inf[f.i, f.j] = f.a_inf
+        k += f.order
+    return RadiationStateSpace(a=a, b=b, c=c, fits=tuple(fits), a_inf=a_inf,
+                               dropped=tuple(dropped))

@@ -1,0 +1,422 @@
+"""The one CasADi model of the ship: x' = f(x, u, p), y = g(x, u, p), and their Jacobians.
+
+Equations (body axes at the database reference point, perturbations about steady forward
+motion at speed U in axes moving with the ship):
+
+    eta' = nu
+    (M + dM + A_inf(U)) nu' = tau_exc + tau_fin + tau_rudder + tau_ext
+                              - (B_visc + B_extra + B_inf(U)) nu - b44q |p| p e_roll
+                              - C_r x_r - (C + C_extra + C_inf(U)) eta - tau_spring
+    x_r' = A_r x_r + B_r nu
+
+* Radiation memory C_r x_r: the zero-speed retardation kernel fitted by
+  `seakeep_model.motion.radiation` (Cummins; stable, diagonals passive).
+* Speed dependence (Perez & Fossen 2007, "Kinematic models for manoeuvring and seakeeping of
+  marine vessels", MIC 28(1); Fossen 2011 ch. 5: the memory is kept at zero speed and the
+  speed-dependent terms enter through their high-frequency limits). The database gives
+  A(w, U) = A0 + U A1 + U^2 A2 and B(w, U) = B0 + U B1 + U^2 B2 (strip-theory form). For
+  harmonic motion the radiation force is F = (w^2 A - i w B) x; for each speed order n >= 1
+  the high-frequency asymptote of that term is
+      F_n ~ -U^n (A_n,inf nu' + B_n,inf nu + C_n,inf eta),
+      A_n,inf = database added_mass_inf[n],   B_n,inf = B_n(w_max),
+      C_n,inf = -w_max^2 (A_n(w_max) - A_n,inf),
+  w_max the highest tabulated encounter frequency. C_n,inf captures the strip-theory terms
+  that go as 1/w^2 in the added mass (e.g. STF A55 ~ U^2 A33/w^2 -> the Munk moment
+  -U^2 A33 eta5; A35 ~ -U B33/w^2 -> U B33(w_max) eta5). So A_inf(U), B_inf(U), C_inf(U) are
+  quadratic polynomials in U evaluated symbolically from the input `ship.speed`: the speed
+  may change during a run without a jump in any state (the radiation states are driven by nu
+  only). LIMITATION: the frequency dependence of the speed terms (e.g. U B33(w) eta5 at wave
+  frequencies) is represented only by its high-frequency value; at U = 0 the model equals
+  the database exactly up to the radiation-fit error. `info["speed_terms"]` lists the
+  matrices used.
+* Rigid body: the database mass matrix about the reference point; no Coriolis terms since
+  the axes translate steadily (Newton's law holds in them).
+* Fins (roll stabilisers, an antisymmetric pair): lift per fin L = 0.5 rho U|U| A CL_a d,
+  d = fin.angle hard-clipped to +-fin.max_angle (exact linear behaviour inside the limits;
+  the Jacobian is zero beyond them); roll moment K = 2 L fin.lever. Convention: a POSITIVE
+  fin.angle gives a POSITIVE (starboard-down) roll moment. U|U| (= U^2 ahead) makes the
+  moment reverse astern.
+* Rudder: lift Y = 0.5 rho U|U| A CL_a d_r (d_r hard-clipped at +-rudder.max_angle), acting
+  in +y (to starboard) for a positive rudder.angle at the centre of pressure
+  (rudder.x, 0, rudder.z): sway force Y, roll moment -rudder.z Y, yaw moment rudder.x Y
+  (rudder aft, x < 0: a positive angle turns the bow to port).
+* External force/moment force.external.* in body axes at the origin, added as is.
+* Optional weak horizontal spring on surge, sway and yaw (keeps a drifting ship near its
+  mean position in long runs): k_j = m_j w_s^2, d_j = 2 zeta_s m_j w_s, w_s = 2 pi /
+  model.spring.period_s, m_j the diagonal of M + A_inf(U); period 0 = off (the default: the
+  spring changes the low-frequency response, leave it off for analysis).
+* Quadratic roll damping b44q |p| p: the only nonlinearity (b44q defaults to the database's
+  quadratic_roll_damping, 0 for a purely linear model).
+
+Outputs: motions, velocities, accelerations (nu', direct feed-through of the inputs), the
+hydrodynamic load (excitation + radiation + restoring + viscous damping: everything except
+actuators, external forces and the artificial spring; so M nu' = load + actuators +
+external + spring), actuator forces, and per named point P = (xp, yp, zp):
+vertical displacement z_P = heave + yp roll - xp pitch (m, + down, small angles), its
+velocity and acceleration, and the relative motion r_P = zeta_P + z_P (m): the rise of the
+local water surface relative to the point (+ = deeper immersion; green water when r_P
+exceeds the freeboard, emergence when r_P < -draft at P), zeta_P the internal input
+wave.elevation.<point>.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import casadi as ca
+import numpy as np
+
+from seakeep_model.errors import SeakeepError
+from seakeep_model.motion.excitation import ExcitationTable
+from seakeep_model.motion.radiation import (
+    DEFAULT_MAX_ORDER,
+    DEFAULT_THRESHOLD,
+    DEFAULT_TOL,
+    RadiationStateSpace,
+    fit_radiation,
+)
+from seakeep_model.strip.database import DOF_NAMES, HydroDatabase
+
+AXIS_FORCE = ("force.x", "force.y", "force.z", "moment.k", "moment.m", "moment.n")
+MOTION_UNITS = ("m", "m", "m", "rad", "rad", "rad")
+VELOCITY_UNITS = ("m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s")
+ACCEL_UNITS = ("m/s2", "m/s2", "m/s2", "rad/s2", "rad/s2", "rad/s2")
+FORCE_UNITS = ("N", "N", "N", "N.m", "N.m", "N.m")
+DAMPING_UNITS = ("N.s/m", "N.s/m", "N.s/m", "N.m.s/rad", "N.m.s/rad", "N.m.s/rad")
+EXTERNAL_NAMES = ("x", "y", "z", "k", "m", "n")
+
+
+@dataclass(frozen=True)
+class Variable:
+    """One scalar of the model, as it appears in the FMU (see INTERFACES.md)."""
+
+    name: str
+    unit: str
+    description: str
+    start: float
+    causality: str
+    variability: str = "continuous"
+    min: float | None = None
+    max: float | None = None
+
+
+@dataclass(frozen=True)
+class FinOptions:
+    """An antisymmetric pair of roll-stabiliser fins.
+
+    area: plan area of ONE fin, m^2; lift_slope: CL_alpha, 1/rad; lever: roll lever arm of each
+    fin's lift about the x axis, m; max_angle: saturation angle, rad.
+    """
+
+    area: float
+    lift_slope: float
+    lever: float
+    max_angle: float
+
+
+@dataclass(frozen=True)
+class RudderOptions:
+    """A rudder: area m^2, lift_slope 1/rad, centre of pressure x, z (body axes, m), max_angle
+    rad."""
+
+    area: float
+    lift_slope: float
+    x: float
+    z: float
+    max_angle: float
+
+
+@dataclass(frozen=True)
+class ModelOptions:
+    """Options of build_model.
+
+    fins, rudder: actuator data (None: the inputs exist but act with zero area).
+    points: named points for local motions, name -> (x, y, z) body axes, m.
+    speed: start value of the input ship.speed, m/s.
+    spring_period_s, spring_damping_ratio: the weak horizontal spring (period 0 = off).
+    radiation: a pre-fitted RadiationStateSpace (None: fitted from the database with fit_tol,
+    fit_max_order, fit_threshold).
+    """
+
+    fins: FinOptions | None = None
+    rudder: RudderOptions | None = None
+    points: Mapping[str, tuple[float, float, float]] = field(default_factory=dict)
+    speed: float = 0.0
+    spring_period_s: float = 0.0
+    spring_damping_ratio: float = 0.7
+    radiation: RadiationStateSpace | None = None
+    fit_tol: float = DEFAULT_TOL
+    fit_max_order: int = DEFAULT_MAX_ORDER
+    fit_threshold: float = DEFAULT_THRESHOLD
+
+
+@dataclass(frozen=True)
+class SymbolicModel:
+    """The model as CasADi functions plus the named variables (order = vector order)."""
+
+    states: tuple[Variable, ...]
+    inputs: tuple[Variable, ...]
+    parameters: tuple[Variable, ...]
+    outputs: tuple[Variable, ...]
+    ode: ca.Function
+    ode_jac_x: ca.Function
+    ode_jac_u: ca.Function
+    out: ca.Function
+    out_jac_x: ca.Function
+    out_jac_u: ca.Function
+    excitation: ExcitationTable
+    radiation: RadiationStateSpace
+    info: dict
+
+    @property
+    def nx(self) -> int:
+        return len(self.states)
+
+    @property
+    def nu(self) -> int:
+        return len(self.inputs)
+
+    @property
+    def np(self) -> int:
+        return len(self.parameters)
+
+    @property
+    def ny(self) -> int:
+        return len(self.outputs)
+
+    def index(self, group: str, name: str) -> int:
+        """Position of a variable by name in 'states', 'inputs', 'parameters' or 'outputs'."""
+        for k, v in enumerate(getattr(self, group)):
+            if v.name == name:
+                return k
+        raise SeakeepError(f"model has no {group[:-1]} named '{name}'")
+
+    def defaults(self, group: str) -> np.ndarray:
+        """Start values of a group as an array."""
+        return np.array([v.start for v in getattr(self, group)], dtype=float)
+
+
+def _validate(db: HydroDatabase, opt: ModelOptions) -> None:
+    for name, (x, y, z) in opt.points.items():
+        if not name or not name.replace("_", "").isalnum():
+            raise SeakeepError(f"model point '{name}': name must be alphanumeric/underscore")
+        if not all(np.isfinite([x, y, z])):
+            raise SeakeepError(f"model point '{name}': coordinates must be finite")
+    for label, obj in (("fins", opt.fins), ("rudder", opt.rudder)):
+        if obj is not None:
+            if obj.area < 0 or obj.max_angle <= 0:
+                raise SeakeepError(f"model {label}: area must be >= 0 and max_angle > 0")
+    if opt.spring_period_s < 0 or opt.spring_damping_ratio < 0:
+        raise SeakeepError("model spring: period and damping ratio must be >= 0")
+
+
+def speed_terms(db: HydroDatabase) -> dict[str, np.ndarray]:
+    """High-frequency speed matrices (3, 6, 6) A_n,inf, B_n,inf, C_n,inf (n = 0, 1, 2).
+
+    n = 0 entries of B and C are zero (the zero-speed damping is in the memory kernel).
+    """
+    w_max = float(db.omega_e[-1])
+    a_inf = np.array(db.added_mass_inf, dtype=float)
+    b_inf = np.array(db.damping[:, -1], dtype=float)
+    c_inf = -(w_max**2) * (np.array(db.added_mass[:, -1]) - a_inf)
+    b_inf[0] = 0.0
+    c_inf[0] = 0.0
+    return {"A_inf": a_inf, "B_inf": b_inf, "C_inf": c_inf}
+
+
+def build_model(db: HydroDatabase, options: ModelOptions | None = None) -> SymbolicModel:
+    """The coupled 6-DOF Cummins model of `db` as CasADi functions (see the module docstring)."""
+    opt = options or ModelOptions()
+    _validate(db, opt)
+    rad = opt.radiation
+    if rad is None:
+        rad = fit_radiation(db.omega_e, db.added_mass[0], db.damping[0], db.added_mass_inf[0],
+                            tol=opt.fit_tol, max_order=opt.fit_max_order,
+                            threshold=opt.fit_threshold)
+    nr = rad.n_states
+    sp = speed_terms(db)
+    points = dict(opt.points)
+
+    # ---- variables -------------------------------------------------------------------
+    states = [Variable(f"motion.{d}", MOTION_UNITS[k], f"{d} displacement (body axes)", 0.0,
+                       "local") for k, d in enumerate(DOF_NAMES)]
+    states += [Variable(f"velocity.{d}", VELOCITY_UNITS[k], f"{d} velocity", 0.0, "local")
+               for k, d in enumerate(DOF_NAMES)]
+    pair_of = []
+    for f in rad.fits:
+        pair_of += [(f.i, f.j, m) for m in range(f.order)]
+    states += [Variable(f"radiation.x{k}", "1",
+                        f"radiation memory state {m} of pair {DOF_NAMES[i]}-{DOF_NAMES[j]}",
+                        0.0, "local") for k, (i, j, m) in enumerate(pair_of)]
+
+    inputs = [
+        Variable("ship.speed", "m/s", "ship speed ahead", float(opt.speed), "input"),
+        Variable("fin.angle", "rad", "fin angle (antisymmetric pair; + gives + roll moment)",
+                 0.0, "input"),
+        Variable("rudder.angle", "rad", "rudder angle (+ gives a starboard force at the rudder)",
+                 0.0, "input"),
+    ]
+    inputs += [Variable(f"force.external.{n}", FORCE_UNITS[k],
+                        f"external {'force' if k < 3 else 'moment'} {n}, body axes, at the origin",
+                        0.0, "input") for k, n in enumerate(EXTERNAL_NAMES)]
+    inputs += [Variable(f"excitation.{AXIS_FORCE[k]}", FORCE_UNITS[k],
+                        f"wave excitation {DOF_NAMES[k]} (filled by the runtime)", 0.0,
+                        "internal") for k in range(6)]
+    inputs += [Variable(f"wave.elevation.{n}", "m",
+                        f"wave elevation (+ up) at point {n} (filled by the runtime)", 0.0,
+                        "internal") for n in points]
+
+    fins = opt.fins or FinOptions(0.0, 0.0, 0.0, np.radians(25.0))
+    rud = opt.rudder or RudderOptions(0.0, 0.0, 0.0, 0.0, np.radians(35.0))
+    params = [Variable(f"model.damping.extra.{d}", DAMPING_UNITS[k],
+                       f"added linear {d} damping", 0.0, "parameter", "tunable")
+              for k, d in enumerate(DOF_NAMES)]
+    params += [
+        Variable("model.roll_damping.quadratic", "N.m.s2/rad2", "quadratic roll damping b44q",
+                 float(db.quadratic_roll_damping), "parameter", "tunable", min=0.0),
+    ]
+    params += [Variable(f"model.inertia.extra.{d}", "kg.m2", f"added {d} moment of inertia",
+                        0.0, "parameter", "tunable") for d in ("roll", "pitch", "yaw")]
+    params += [Variable(f"model.restoring.extra.{d}", u, f"added {d} restoring", 0.0,
+                        "parameter", "tunable")
+               for d, u in (("heave", "N/m"), ("roll", "N.m/rad"), ("pitch", "N.m/rad"))]
+    params += [
+        Variable("model.spring.period_s", "s", "period of the weak surge/sway/yaw spring (0 off)",
+                 float(opt.spring_period_s), "parameter", "tunable", min=0.0),
+        Variable("model.spring.damping_ratio", "1", "damping ratio of the spring",
+                 float(opt.spring_damping_ratio), "parameter", "tunable", min=0.0),
+        Variable("fin.area", "m2", "plan area of one fin", float(fins.area), "parameter",
+                 "fixed", min=0.0),
+        Variable("fin.lift_slope", "1/rad", "fin lift slope CL_alpha", float(fins.lift_slope),
+                 "parameter", "fixed"),
+        Variable("fin.lever", "m", "roll lever of each fin's lift", float(fins.lever),
+                 "parameter", "fixed"),
+        Variable("fin.max_angle", "rad", "fin saturation angle", float(fins.max_angle),
+                 "parameter", "fixed", min=0.0),
+        Variable("rudder.area", "m2", "rudder area", float(rud.area), "parameter", "fixed",
+                 min=0.0),
+        Variable("rudder.lift_slope", "1/rad", "rudder lift slope CL_alpha",
+                 float(rud.lift_slope), "parameter", "fixed"),
+        Variable("rudder.x", "m", "x of the rudder centre of pressure", float(rud.x),
+                 "parameter", "fixed"),
+        Variable("rudder.z", "m", "z (down) of the rudder centre of pressure", float(rud.z),
+                 "parameter", "fixed"),
+        Variable("rudder.max_angle", "rad", "rudder saturation angle", float(rud.max_angle),
+                 "parameter", "fixed", min=0.0),
+    ]
+
+    # ---- symbols ---------------------------------------------------------------------
+    nx, nu_, np_ = 12 + nr, len(inputs), len(params)
+    x = ca.SX.sym("x", nx)
+    u = ca.SX.sym("u", nu_)
+    p = ca.SX.sym("p", np_)
+    pi = {v.name: p[k] for k, v in enumerate(params)}
+    ui = {v.name: u[k] for k, v in enumerate(inputs)}
+    eta, nu, xr = x[0:6], x[6:12], x[12:]
+    speed = ui["ship.speed"]
+
+    def poly(mats: np.ndarray) -> ca.SX:
+        return ca.DM(mats[0]) + speed * ca.DM(mats[1]) + speed**2 * ca.DM(mats[2])
+
+    rho = float(db.rho)
+    a_inf_u = poly(sp["A_inf"])
+    b_inf_u = poly(sp["B_inf"])
+    c_inf_u = poly(sp["C_inf"])
+    d_inertia = ca.diag(ca.vertcat(0, 0, 0, pi["model.inertia.extra.roll"],
+                                   pi["model.inertia.extra.pitch"],
+                                   pi["model.inertia.extra.yaw"]))
+    m_total = ca.DM(db.mass_matrix) + d_inertia + a_inf_u
+    b_lin = ca.DM(db.viscous_damping) + ca.diag(
+        ca.vertcat(*[pi[f"model.damping.extra.{d}"] for d in DOF_NAMES])) + b_inf_u
+    c_total = ca.DM(db.restoring) + ca.diag(ca.vertcat(
+        0, 0, pi["model.restoring.extra.heave"], pi["model.restoring.extra.roll"],
+        pi["model.restoring.extra.pitch"], 0)) + c_inf_u
+
+    mu_rad = ca.DM(rad.c) @ xr if nr else ca.SX.zeros(6)
+    xr_dot = (ca.DM(rad.a) @ xr + ca.DM(rad.b) @ nu) if nr else ca.SX.zeros(0)
+
+    quad = ca.vertcat(0, 0, 0, pi["model.roll_damping.quadratic"] * ca.fabs(nu[3]) * nu[3], 0, 0)
+    tau_exc = ca.vertcat(*[ui[f"excitation.{AXIS_FORCE[k]}"] for k in range(6)])
+    tau_ext = ca.vertcat(*[ui[f"force.external.{n}"] for n in EXTERNAL_NAMES])
+
+    q_dyn = 0.5 * rho * speed * ca.fabs(speed)
+    fin_angle = ca.fmin(ca.fmax(ui["fin.angle"], -pi["fin.max_angle"]), pi["fin.max_angle"])
+    fin_lift = q_dyn * pi["fin.area"] * pi["fin.lift_slope"] * fin_angle
+    fin_moment = 2.0 * fin_lift * pi["fin.lever"]
+    rud_angle = ca.fmin(ca.fmax(ui["rudder.angle"], -pi["rudder.max_angle"]),
+                        pi["rudder.max_angle"])
+    rud_force = q_dyn * pi["rudder.area"] * pi["rudder.lift_slope"] * rud_angle
+    tau_act = ca.vertcat(0, rud_force, 0, fin_moment - pi["rudder.z"] * rud_force, 0,
+                         pi["rudder.x"] * rud_force)
+
+    period = pi["model.spring.period_s"]
+    w_s = ca.if_else(period > 0, 2 * np.pi / ca.fmax(period, 1e-12), 0.0)
+    m_diag = ca.diag(m_total)
+    sel = ca.DM([1, 1, 0, 0, 0, 1])
+    tau_spring = sel * (m_diag * w_s**2 * eta
+                        + 2 * pi["model.spring.damping_ratio"] * m_diag * w_s * nu)
+
+    load_hydro_wo_inertia = tau_exc - b_lin @ nu - quad - mu_rad - c_total @ eta
+    rhs = load_hydro_wo_inertia + tau_act + tau_ext - tau_spring
+    nu_dot = ca.solve(m_total, rhs)
+    load = load_hydro_wo_inertia - a_inf_u @ nu_dot
+    xdot = ca.vertcat(nu, nu_dot, xr_dot)
+
+    # ---- outputs ---------------------------------------------------------------------
+    outputs = [Variable(f"motion.{d}", MOTION_UNITS[k], f"{d} displacement", 0.0, "output")
+               for k, d in enumerate(DOF_NAMES)]
+    outputs += [Variable(f"velocity.{d}", VELOCITY_UNITS[k], f"{d} velocity", 0.0, "output")
+                for k, d in enumerate(DOF_NAMES)]
+    outputs += [Variable(f"acceleration.{d}", ACCEL_UNITS[k], f"{d} acceleration", 0.0,
+                         "output") for k, d in enumerate(DOF_NAMES)]
+    outputs += [Variable(f"load.{AXIS_FORCE[k]}", FORCE_UNITS[k],
+                         f"hydrodynamic load {DOF_NAMES[k]} (excitation+radiation+restoring+"
+                         "damping)", 0.0, "output") for k in range(6)]
+    outputs += [
+        Variable("fin.roll_moment", "N.m", "roll moment of the fins", 0.0, "output"),
+        Variable("rudder.sway_force", "N", "sway force of the rudder", 0.0, "output"),
+    ]
+    y_exprs = [eta, nu, nu_dot, load, fin_moment, rud_force]
+    for name, (xp, yp, _zp) in points.items():
+        zeta = ui[f"wave.elevation.{name}"]
+        z_p = eta[2] + yp * eta[3] - xp * eta[4]
+        v_p = nu[2] + yp * nu[3] - xp * nu[4]
+        a_p = nu_dot[2] + yp * nu_dot[3] - xp * nu_dot[4]
+        outputs += [
+            Variable(f"point.{name}.displacement", "m", f"vertical displacement (+ down) at "
+                     f"{name}", 0.0, "output"),
+            Variable(f"point.{name}.velocity", "m/s", f"vertical velocity (+ down) at {name}",
+                     0.0, "output"),
+            Variable(f"point.{name}.acceleration", "m/s2",
+                     f"vertical acceleration (+ down) at {name}", 0.0, "output"),
+            Variable(f"point.{name}.relative_motion", "m",
+                     f"local wave elevation + vertical displacement at {name} (+ = immersion)",
+                     0.0, "output"),
+        ]
+        y_exprs += [z_p, v_p, a_p, zeta + z_p]
+    y = ca.vertcat(*y_exprs)
+
+    ode = ca.Function("ode", [x, u, p], [xdot], ["x", "u", "p"], ["xdot"])
+    out = ca.Function("out", [x, u, p], [y], ["x", "u", "p"], ["y"])
+
+    def jac(name, expr, wrt, wrt_name):
+        return ca.Function(name, [x, u, p], [ca.densify(ca.jacobian(expr, wrt))],
+                           ["x", "u", "p"], [f"d_{wrt_name}"])
+
+    info = {
+        "radiation": rad.info(),
+        "speed_terms": {k: v.tolist() for k, v in sp.items()},
+        "speed_terms_method": "high-frequency limits (Perez & Fossen 2007); memory at U = 0",
+        "fin_saturation": "hard clip",
+        "points": {k: list(v) for k, v in points.items()},
+        "database": db.name,
+        "source": db.source,
+    }
+    return SymbolicModel(
+        states=tuple(states), inputs=tuple(inputs), parameters=tuple(params),
+        outputs=tuple(outputs), ode=ode,
+        ode_jac_x=jac("ode_jac_x", xdot, x, "x"), ode_jac_u=jac("ode_jac_u", xdot, u, "u"),
+        out=out, out_jac_x=jac("out_jac_x", y, x, "x"), out_jac_u=jac("out_jac_u", y, u, "u"),
+        excitation=ExcitationTable.from_database(db), radiation=rad, info=info,
+    )
