@@ -1,0 +1,212 @@
+"""Section shapes: Wigley, box, Lewis forms, and the parametric Lewis hull.
+
+Every builder returns `Section`s (starboard half, keel first, z down, z = 0 the waterline).
+Above the waterline all parametric sections are wall-sided up to the deck at
+z = -(depth - draft): the waterline half-breadth is continued vertically. (The Wigley
+formula continued above z = 0 would give tumblehome, which no real hull has.)
+
+Lewis form (Lewis 1929; e.g. Journee, "Quick strip theory calculations", TU Delft 1992):
+the section is the conformal image of a half circle,
+
+    y(theta) = M [(1 + a1) sin(theta) - a3 sin(3 theta)]      half-breadth
+    z(theta) = M [(1 - a1) cos(theta) + a3 cos(3 theta)]      depth below the waterline
+    theta = 0 at the keel, pi/2 at the waterline,
+
+with H0 = B/(2T) = (1 + a1 + a3)/(1 - a1 + a3) and sectional area coefficient
+sigma = S/(B T) = (pi/4) (1 - a1^2 - 3 a3^2)/((1 + a3)^2 - a1^2). Conventional (not
+re-entrant) forms exist for sigma_min(H0) < sigma < sigma_max(H0) (`lewis_sigma_range`).
+
+Parametric Lewis hull (geometry kind "lewis"), fore-aft symmetric, xi = 2x/L in [-1, 1]:
+
+    waterline half-breadth   b(xi) = B/2 (1 - |xi|^nw),     nw = Cwp/(1 - Cwp)
+    sectional area           S(xi) = Cm B T (1 - |xi|^np),  np = Cp/(1 - Cp),  Cp = Cb/Cm
+
+so that the waterplane coefficient is exactly Cwp, the prismatic Cp, the block Cb and the
+midship Cm (mean of 1 - |xi|^n over [-1, 1] is n/(n + 1)). Each station is the Lewis form
+with beam 2 b(xi), draft T and sigma = S/(2 b T), which tends to Cm np/nw at the ends. Where
+sigma leaves the Lewis range (only in the fine ends) it is clamped to the range, which
+changes the displacement by a fraction of a percent; the hydrostatics report the achieved
+coefficients, not the requested ones.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from seakeep_model.hull.section import Section
+
+_LEWIS_MARGIN = 1e-3  # keep sigma this fraction inside the Lewis range (avoid cusped forms)
+
+
+def wigley_section(x: float, length: float, beam: float, draft: float, depth: float,
+                   n_points: int = 41) -> Section:
+    """Wigley section y = B/2 (1 - (2x/L)^2)(1 - (z/T)^2) below the waterline, wall-sided above.
+
+    Points are cosine-spaced in z (dense near the keel where y varies fastest).
+    """
+    fx = max(1.0 - (2.0 * x / length) ** 2, 0.0)
+    z = draft * np.cos(np.linspace(0.0, 0.5 * np.pi, n_points))  # T ... 0
+    z[-1] = 0.0
+    y = 0.5 * beam * fx * (1.0 - (z / draft) ** 2)
+    return _with_deck(x, y, z, draft, depth)
+
+
+def box_section(x: float, beam: float, draft: float, depth: float) -> Section:
+    """Rectangular section of beam B, draft T and depth D (keel to deck)."""
+    half = 0.5 * beam
+    return Section(x, np.array([half, half, half]), np.array([draft, 0.0, draft - depth]))
+
+
+def lewis_sigma_range(h0: float) -> tuple[float, float]:
+    """(sigma_min, sigma_max) of conventional Lewis forms for H0 = B/(2T) (Journee 1992)."""
+    h0 = max(h0, 1e-12)
+    lo = 3.0 * math.pi / 32.0 * (2.0 - (h0 if h0 < 1.0 else 1.0 / h0))
+    hi = math.pi / 32.0 * (10.0 + h0 + 1.0 / h0)
+    return lo, hi
+
+
+def lewis_coefficients(beam: float, draft: float, sigma: float) -> tuple[float, float, float]:
+    """Lewis parameters (a1, a3, M) of the form with this beam, draft and area coefficient.
+
+    M is the scale (m). Raises ValueError outside the range of real Lewis solutions.
+    """
+    if beam <= 0.0 or draft <= 0.0:
+        raise ValueError("Lewis form needs beam > 0 and draft > 0")
+    h0 = beam / (2.0 * draft)
+    r = (h0 - 1.0) / (h0 + 1.0)
+    c1 = (3.0 + 4.0 * sigma / math.pi) + (1.0 - 4.0 * sigma / math.pi) * r * r
+    disc = 9.0 - 2.0 * c1
+    if disc < 0.0:
+        raise ValueError(f"no Lewis form with B/T = {beam / draft:.4g} and sigma = {sigma:.4g}")
+    a3 = (-c1 + 3.0 + math.sqrt(disc)) / c1
+    a1 = r * (a3 + 1.0)
+    scale = 0.5 * beam / (1.0 + a1 + a3)
+    return a1, a3, scale
+
+
+def _lewis_curve(a1: float, a3: float, scale: float, theta: np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray]:
+    y = scale * ((1.0 + a1) * np.sin(theta) - a3 * np.sin(3.0 * theta))
+    z = scale * ((1.0 - a1) * np.cos(theta) + a3 * np.cos(3.0 * theta))
+    return y, z
+
+
+def _capped_points(beam: float, draft: float, sigma_lewis: float, n_points: int
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """Lewis points keel -> waterline; a bottom dipping below z = draft is capped flat there."""
+    a1, a3, scale = lewis_coefficients(beam, draft, sigma_lewis)
+    dense = np.linspace(0.0, 0.5 * np.pi, 721)
+    _, zd = _lewis_curve(a1, a3, scale, dense)
+    k = int(np.argmax(zd))
+    theta0 = 0.0
+    if zd[k] > draft * (1.0 + 1e-12) and k > 0:
+        # first angle beyond the deepest point where the contour rises back to z = draft
+        j = k + int(np.argmax(zd[k:] <= draft))
+        lo, hi = dense[j - 1], dense[j]
+        for _ in range(60):  # bisection: z decreases on [lo, hi]
+            mid = 0.5 * (lo + hi)
+            if _lewis_curve(a1, a3, scale, np.array([mid]))[1][0] > draft:
+                lo = mid
+            else:
+                hi = mid
+        theta0 = hi
+    theta = np.linspace(theta0, 0.5 * np.pi, n_points)
+    y, z = _lewis_curve(a1, a3, scale, theta)
+    z[0], y[-1], z[-1] = draft, 0.5 * beam, 0.0
+    if theta0 == 0.0:
+        y[0] = 0.0
+    return y, z
+
+
+def _polyline_area(y: np.ndarray, z: np.ndarray) -> float:
+    """Both-sides area below z = 0 of a keel-to-waterline half-breadth polyline."""
+    return float(2.0 * np.sum(0.5 * (y[1:] + y[:-1]) * -np.diff(z)) + 0.0)
+
+
+def lewis_points(beam: float, draft: float, sigma: float, n_points: int = 41
+                 ) -> tuple[np.ndarray, np.ndarray]:
+    """Points (y, z) of a Lewis-type form from the keel to the waterline (z = 0).
+
+    Beam, draft and the area S = sigma B T of the polyline are honoured. Full Lewis forms
+    whose bottom dips below z = draft off the centreline (a3 < -(1 - a1)/9) are capped
+    flat at z = draft (first point then has y > 0), and the Lewis sigma is raised until
+    the capped polyline has the requested area. ValueError if no such form exists.
+    """
+    lo, hi = lewis_sigma_range(beam / (2.0 * draft))
+    if not lo <= sigma <= hi:
+        raise ValueError(
+            f"sigma = {sigma:.4g} is outside the Lewis range [{lo:.4g}, {hi:.4g}] "
+            f"for B/T = {beam / draft:.4g}"
+        )
+    target = sigma * beam * draft
+
+    def area_error(s: float) -> float:
+        return _polyline_area(*_capped_points(beam, draft, s, n_points)) - target
+
+    sigma_lewis = sigma
+    if area_error(sigma) < -1e-9 * target:  # capped: raise sigma to restore the area
+        top = hi * (1.0 - _LEWIS_MARGIN)
+        if area_error(top) < 0.0:
+            raise ValueError(f"no capped Lewis form reaches sigma = {sigma:.4g}")
+        a, b = sigma, top
+        for _ in range(60):
+            mid = 0.5 * (a + b)
+            if area_error(mid) < 0.0:
+                a = mid
+            else:
+                b = mid
+        sigma_lewis = b
+    y, z = _capped_points(beam, draft, sigma_lewis, n_points)
+    if np.any(y < -1e-12 * beam) or np.any(np.diff(z) >= 0.0):
+        raise ValueError(
+            f"the Lewis form with B/T = {beam / draft:.4g}, sigma = {sigma:.4g} is re-entrant"
+        )
+    return np.maximum(y, 0.0), z
+
+
+def clamp_lewis_sigma(beam: float, draft: float, sigma: float) -> float:
+    """sigma moved (if needed) just inside the conventional Lewis range for this B/T."""
+    lo, hi = lewis_sigma_range(beam / (2.0 * draft))
+    return min(max(sigma, lo * (1.0 + _LEWIS_MARGIN)), hi * (1.0 - _LEWIS_MARGIN))
+
+
+def lewis_section(x: float, beam: float, draft: float, sigma: float, depth: float,
+                  n_points: int = 41) -> Section:
+    """Lewis-form section (exact sigma; ValueError if not a conventional form), wall-sided above.
+
+    A zero beam gives a zero-width (dry) section.
+    """
+    if beam <= 0.0:
+        return Section(x, np.zeros(2), np.array([draft, draft - depth]))
+    y, z = lewis_points(beam, draft, sigma, n_points)
+    return _with_deck(x, y, z, draft, depth)
+
+
+def parametric_lewis_sections(length: float, beam: float, draft: float, depth: float,
+                              block: float, midship: float, waterplane: float,
+                              n_stations: int) -> tuple[Section, ...]:
+    """The parametric Lewis hull of the module docstring, `n_stations` equally spaced."""
+    nw = waterplane / (1.0 - waterplane)
+    prismatic = block / midship
+    n_p = prismatic / (1.0 - prismatic)
+    sections = []
+    for x in np.linspace(-0.5 * length, 0.5 * length, n_stations):
+        xi = min(abs(2.0 * x / length), 1.0)
+        bx = beam * (1.0 - xi**nw)
+        area = midship * beam * draft * (1.0 - xi**n_p)
+        if bx <= 1e-9 * beam or area <= 0.0:
+            sections.append(Section(x, np.zeros(2), np.array([draft, draft - depth])))
+            continue
+        sigma = clamp_lewis_sigma(bx, draft, area / (bx * draft))
+        sections.append(lewis_section(x, bx, draft, sigma, depth))
+    return tuple(sections)
+
+
+def _with_deck(x: float, y: np.ndarray, z: np.ndarray, draft: float, depth: float) -> Section:
+    """Append the wall-sided part from the waterline (last point) up to the deck."""
+    if depth > draft:
+        y = np.append(y, y[-1])
+        z = np.append(z, draft - depth)
+    return Section(x, y, z)
