@@ -403,7 +403,8 @@ class Oscillator:
         if omega_e < 0.0 or not np.isfinite(omega_e):
             raise SeakeepError(f"omega_e must be finite and >= 0, got {omega_e!r}")
         t = np.asarray(t, dtype=float)
-        amp = f0 * np.exp(1j * np.radians(force_phase_deg)) * self.receptance(omega_e)
+        with np.errstate(invalid="ignore"):
+            amp = f0 * np.exp(1j * np.radians(force_phase_deg)) * self.receptance(omega_e)
         if not np.isfinite(amp):
             raise SeakeepError(
                 "undamped resonance (or constant force without restoring): no steady state"
