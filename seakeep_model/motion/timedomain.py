@@ -1,0 +1,267 @@
+"""The Python time-domain simulator of the symbolic model (the same model the FMU runs).
+
+Integration (default "sdirk2"): the two-stage singly diagonally implicit Runge-Kutta method of
+Alexander (1977) with gamma = 1 - 1/sqrt(2):
+
+    c = (gamma, 1),  A = [[gamma, 0], [1 - gamma, gamma]],  b = (1 - gamma, gamma)
+
+order 2, L-stable and stiffly accurate (x_{n+1} is the last stage), so the fast radiation
+poles and a large co-simulation step are damped instead of ringing; both stages share the
+matrix I - h gamma J, which is factorised once per step with J = ode_jac_x at the step start
+(simplified Newton; the model is linear apart from the roll quadratic damping and the
+actuator clips, so one or two iterations converge). This is the scheme the FMU's C runtime
+uses. "radau" runs scipy.integrate.solve_ivp(method="Radau") with the CasADi Jacobian, as a
+tight-tolerance reference.
+
+Inputs at each stage time: ship.speed from a constant or a piecewise-linear schedule; the
+travelled distance x_s = int U dt (exact for piecewise-linear U) for the wave phase; the
+excitation and local wave elevations from `seakeep_model.motion.excitation` (what the FMU
+runtime computes), multiplied by an optional half-cosine ramp over `ramp_time` seconds;
+fin/rudder/external inputs from constants or callables of t.
+
+`harmonic_response` gives the frequency-domain steady state of the same database,
+(-we^2 (M + A(we, U)) + i we (B(we, U) + B_visc) + C) x = X, for comparisons.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+
+import numpy as np
+import scipy.integrate
+import scipy.linalg
+import xarray as xr
+
+from seakeep_model.errors import SeakeepError
+from seakeep_model.motion.excitation import component_arrays, excitation_force, wave_elevation
+
+GAMMA = 1.0 - 1.0 / np.sqrt(2.0)
+
+
+def regular_wave(amplitude: float, omega: float, heading_deg: float, phase: float = 0.0,
+                 g: float = 9.81):
+    """One deep-water regular wave as a component tuple (amplitude, omega, heading, phase, k)."""
+    return (np.array([amplitude]), np.array([omega]), np.array([heading_deg]),
+            np.array([phase]), np.array([omega**2 / g]))
+
+
+class SpeedSchedule:
+    """Ship speed U(t): a constant or piecewise linear through (times, speeds), held outside."""
+
+    def __init__(self, speed: float | tuple[np.ndarray, np.ndarray]):
+        if np.isscalar(speed):
+            self.t = np.array([0.0, 1.0])
+            self.u = np.array([float(speed), float(speed)])
+        else:
+            self.t = np.asarray(speed[0], dtype=float)
+            self.u = np.asarray(speed[1], dtype=float)
+            if self.t.shape != self.u.shape or len(self.t) < 1 or np.any(np.diff(self.t) <= 0):
+                raise SeakeepError("speed schedule: times must increase and match the speeds")
+            if len(self.t) == 1:
+                self.t = np.array([self.t[0], self.t[0] + 1.0])
+                self.u = np.repeat(self.u, 2)
+        seg = 0.5 * (self.u[1:] + self.u[:-1]) * np.diff(self.t)
+        self.x = np.concatenate([[0.0], np.cumsum(seg)])  # distance at the knots from t[0]
+
+    def speed(self, t: np.ndarray) -> np.ndarray:
+        return np.interp(t, self.t, self.u)
+
+    def distance(self, t: np.ndarray) -> np.ndarray:
+        """int_0^t U dt (m), exact for the piecewise-linear schedule."""
+        t = np.asarray(t, dtype=float)
+        return self._cum(t) - self._cum(np.zeros(1))[0]
+
+    def _cum(self, t: np.ndarray) -> np.ndarray:
+        out = np.empty_like(t, dtype=float)
+        before = t <= self.t[0]
+        after = t >= self.t[-1]
+        mid = ~(before | after)
+        out[before] = self.u[0] * (t[before] - self.t[0])
+        out[after] = self.x[-1] + self.u[-1] * (t[after] - self.t[-1])
+        i = np.clip(np.searchsorted(self.t, t[mid], side="right") - 1, 0, len(self.t) - 2)
+        dt = t[mid] - self.t[i]
+        slope = (self.u[i + 1] - self.u[i]) / (self.t[i + 1] - self.t[i])
+        out[mid] = self.x[i] + self.u[i] * dt + 0.5 * slope * dt**2
+        return out
+
+
+def _ramp(t: np.ndarray, ramp_time: float) -> np.ndarray:
+    if ramp_time <= 0:
+        return np.ones_like(t)
+    r = np.clip(t / ramp_time, 0.0, 1.0)
+    return 0.5 * (1.0 - np.cos(np.pi * r))
+
+
+class InputBuilder:
+    """Builds the model's input vectors u(t) (vectorised over times)."""
+
+    def __init__(self, model, waves=None, speed=0.0, inputs: Mapping | None = None,
+                 points: Mapping[str, tuple[float, float, float]] | None = None,
+                 ramp_time: float = 0.0):
+        self.model = model
+        self.names = [v.name for v in model.inputs]
+        self.waves = None if waves is None else component_arrays(waves)
+        self.schedule = SpeedSchedule(speed)
+        self.ramp_time = float(ramp_time)
+        self.user = dict(inputs or {})
+        for key in self.user:
+            if key not in self.names or key == "ship.speed" or key.startswith(
+                    ("excitation.", "wave.elevation.")):
+                raise SeakeepError(f"simulate: '{key}' is not a settable model input")
+        pts = dict(points if points is not None else model.info.get("points", {}))
+        self.points = {n[len("wave.elevation."):]: pts[n[len("wave.elevation."):]]
+                       for n in self.names if n.startswith("wave.elevation.")}
+
+    def __call__(self, t) -> np.ndarray:
+        """(T, nu) inputs at times t."""
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        u = np.tile(self.model.defaults("inputs"), (len(t), 1))
+        speed = self.schedule.speed(t)
+        u[:, self.names.index("ship.speed")] = speed
+        for key, val in self.user.items():
+            col = self.names.index(key)
+            u[:, col] = np.vectorize(val)(t) if callable(val) else float(val)
+        if self.waves is not None:
+            ramp = _ramp(t, self.ramp_time)
+            dist = self.schedule.distance(t)
+            i0 = self.names.index("excitation.force.x")
+            # RAOs are interpolated at each time's speed: group equal speeds (usually one)
+            for s in np.unique(speed):
+                sel = speed == s
+                f = excitation_force(self.model.excitation, self.waves, t[sel], float(s),
+                                     distance=dist[sel])
+                u[sel, i0:i0 + 6] = f * ramp[sel, None]
+            for name, (xp, yp, _zp) in self.points.items():
+                col = self.names.index(f"wave.elevation.{name}")
+                u[:, col] = ramp * wave_elevation(self.waves, t, xp, yp, distance=dist)
+        return u
+
+
+def _param_vector(model, params: Mapping[str, float] | None) -> np.ndarray:
+    p = model.defaults("parameters")
+    for key, val in (params or {}).items():
+        p[model.index("parameters", key)] = float(val)
+    return p
+
+
+def simulate(
+    model,
+    t_end: float,
+    dt: float,
+    *,
+    waves=None,
+    speed: float | tuple[np.ndarray, np.ndarray] = 0.0,
+    inputs: Mapping[str, float | Callable[[float], float]] | None = None,
+    params: Mapping[str, float] | None = None,
+    x0: np.ndarray | Mapping[str, float] | None = None,
+    ramp_time: float = 0.0,
+    method: str = "sdirk2",
+    rtol: float = 1e-8,
+    newton_tol: float = 1e-10,
+) -> xr.Dataset:
+    """Simulate the SymbolicModel from t = 0 to t_end with output every dt (s).
+
+    waves: wave components (WaveComponents or tuple, see `regular_wave`) or None (calm water).
+    speed: constant m/s or a piecewise-linear schedule (times, speeds).
+    inputs: fin.angle, rudder.angle, force.external.* as constants or callables of t.
+    params: parameter overrides by name. x0: initial state vector or {state name: value}.
+    method: "sdirk2" (fixed step dt, the FMU's scheme) or "radau" (adaptive reference).
+    Returns an xarray.Dataset over "time" with every output (units in attrs) and "state".
+    """
+    if not (np.isfinite(t_end) and t_end > 0 and np.isfinite(dt) and dt > 0):
+        raise SeakeepError("simulate: t_end and dt must be finite and > 0")
+    build = InputBuilder(model, waves, speed, inputs, ramp_time=ramp_time)
+    p = _param_vector(model, params)
+    x = np.zeros(model.nx)
+    if isinstance(x0, Mapping):
+        for key, val in x0.items():
+            x[model.index("states", key)] = float(val)
+    elif x0 is not None:
+        x = np.array(x0, dtype=float)
+        if x.shape != (model.nx,):
+            raise SeakeepError(f"simulate: x0 must have {model.nx} entries")
+    n = int(round(t_end / dt))
+    times = np.arange(n + 1) * dt
+    if method == "sdirk2":
+        states = _sdirk2(model, build, p, x, times, newton_tol)
+    elif method == "radau":
+        states = _radau(model, build, p, x, times, rtol)
+    else:
+        raise SeakeepError(f"simulate: unknown method '{method}' (sdirk2 or radau)")
+    u_all = build(times)
+    y = np.asarray(model.out.map(len(times))(states.T, u_all.T, np.tile(p, (len(times), 1)).T))
+    data = {v.name: ("time", y[k], {"units": v.unit, "description": v.description})
+            for k, v in enumerate(model.outputs)}
+    data["state"] = (("time", "state_index"), states)
+    data["ship.speed"] = ("time", u_all[:, 0], {"units": "m/s"})
+    return xr.Dataset(data, coords={"time": times}, attrs={"method": method, "dt": dt})
+
+
+def _sdirk2(model, build, p, x, times, newton_tol) -> np.ndarray:
+    h = times[1] - times[0]
+    t_stage = np.concatenate([times[:-1, None] + GAMMA * h, times[1:, None]], axis=1)
+    u_stage = build(t_stage.ravel()).reshape(len(times) - 1, 2, model.nu)
+    f = model.ode
+    jac = model.ode_jac_x
+    out = np.empty((len(times), model.nx))
+    out[0] = x
+    eye = np.eye(model.nx)
+    for step in range(len(times) - 1):
+        lu = scipy.linalg.lu_factor(eye - h * GAMMA * np.asarray(jac(x, u_stage[step, 0], p)))
+        base = x
+        ks = []
+        for stage in range(2):
+            known = base if stage == 0 else x + h * (1.0 - GAMMA) * ks[0]
+            z = known.copy()  # stage value X = known + h gamma k
+            for _ in range(20):
+                k = np.asarray(f(z, u_stage[step, stage], p)).ravel()
+                res = z - known - h * GAMMA * k
+                dz = scipy.linalg.lu_solve(lu, -res)
+                z = z + dz
+                if np.linalg.norm(dz) <= newton_tol * (1.0 + np.linalg.norm(z)):
+                    break
+            else:
+                raise SeakeepError(f"simulate: Newton did not converge at t = {times[step]:g} s")
+            ks.append((z - known) / (h * GAMMA))
+        x = z
+        out[step + 1] = x
+    return out
+
+
+def _radau(model, build, p, x, times, rtol) -> np.ndarray:
+    def rhs(t, xx):
+        return np.asarray(model.ode(xx, build(t)[0], p)).ravel()
+
+    def jac(t, xx):
+        return np.asarray(model.ode_jac_x(xx, build(t)[0], p))
+
+    sol = scipy.integrate.solve_ivp(rhs, (times[0], times[-1]), x, method="Radau",
+                                    t_eval=times, jac=jac, rtol=rtol, atol=1e-10,
+                                    max_step=(times[1] - times[0]) * 5)
+    if not sol.success:
+        raise SeakeepError(f"simulate: Radau failed: {sol.message}")
+    return sol.y.T
+
+
+def harmonic_response(db, omega_e: float, force: np.ndarray, speed: float = 0.0,
+                      extra_damping: np.ndarray | None = None,
+                      extra_stiffness: np.ndarray | None = None) -> np.ndarray:
+    """Steady complex amplitudes x (6,) of (-we^2 (M + A) + i we (B + B_visc + B_x) + C + C_x) x
+    = force, A and B linearly interpolated in the database's encounter frequencies at speed U."""
+    w = float(omega_e)
+    a = _interp_matrix(db.omega_e, db.added_mass_at(speed), w)
+    b = _interp_matrix(db.omega_e, db.damping_at(speed), w) + db.viscous_damping
+    c = np.array(db.restoring, dtype=float)
+    if extra_damping is not None:
+        b = b + extra_damping
+    if extra_stiffness is not None:
+        c = c + extra_stiffness
+    z = -(w**2) * (db.mass_matrix + a) + 1j * w * b + c
+    return np.linalg.solve(z, np.asarray(force, dtype=complex))
+
+
+def _interp_matrix(grid: np.ndarray, values: np.ndarray, w: float) -> np.ndarray:
+    if not grid[0] <= w <= grid[-1]:
+        raise SeakeepError(f"harmonic_response: omega_e {w} outside the database grid")
+    flat = values.reshape(len(grid), -1)
+    return np.array([np.interp(w, grid, col) for col in flat.T]).reshape(6, 6)
