@@ -122,6 +122,9 @@ def compute_hydrostatics(sections: Sequence[Section], rho: float, g: float, mass
     z_b = integrate(area * zc, x) / volume
     awp = integrate(2.0 * b, x)
     lcf = integrate(2.0 * b * x, x) / awp if awp > 0.0 else 0.0
+    tiny = 1e-12 * length  # round-off of a symmetric hull: report exactly 0
+    lcb = 0.0 if abs(lcb) < tiny else lcb
+    lcf = 0.0 if abs(lcf) < tiny else lcf
     i_t = integrate(2.0 / 3.0 * b**3, x)
     i_l0 = integrate(2.0 * b * x**2, x)
     i_l = i_l0 - awp * lcf**2
