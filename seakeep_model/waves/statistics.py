@@ -94,27 +94,36 @@ def sea_state_statistics(spectrum: str, hs: float, tp: float, gamma: float = 3.3
                          cutoff_factor: float = 4.0, n_grid: int = 8000) -> SeaStateStatistics:
     """Moments and statistics of a named spectrum ('jonswap', 'pm', 'ittc', 'issc').
 
-    Quadrature: Simpson on n_grid intervals over [0.2 wp, 10 wp] (below 0.2 wp the spectrum is
-    < e^-3000), plus the analytic tail  integral_{wc}^inf w^n S(wc) (wc/w)^5 dw for n < 4
-    (all these spectra are C w^-5 exp(-5/4 (wp/w)^4) there; exp(-1.25e-4) = 1 - 1.25e-4 is the
-    error of that 1e-4-of-m0 tail). m4 up to omega_cutoff = cutoff_factor * wp (4 wp = the
-    synthesis' upper limit).
+    Quadrature: Simpson over [0.2 wp, wp] and [wp, 10 wp] (n_grid/4 and n_grid intervals;
+    below 0.2 wp the spectrum is < e^-3000), plus the tail beyond wc = 10 wp for n < 4:
+    there every spectrum here is C w^-5 exp(-B w^-4), B = 5/4 wp^4 (the JONSWAP peak
+    factor is 1 to e^-1000), and
+    integral_wc^inf w^(n-5) exp(-B w^-4) dw = wc^(n-4)/(4-n) - B wc^(n-8)/(8-n) + O(B^2 wc^-8)
+    (relative error 1e-8 of a 1e-4-of-m0 tail). m4 is integrated up to
+    omega_cutoff = cutoff_factor * wp only (default 4 wp, the synthesis' upper limit).
     """
     name = _spectra.canonical_spectrum_name(spectrum)
     fn = _spectra.spectrum_function(name, hs, tp, gamma)
     wp = 2.0 * math.pi / tp
     w_end = 10.0 * wp
-    w = np.linspace(0.2 * wp, w_end, n_grid + 1)
-    s = fn(w)
-    m = spectral_moments(w, s, orders=(0, 1, 2))
-    s_end = float(s[-1])
+    # Two Simpson pieces split at wp, where JONSWAP's sigma (so its 2nd derivative) jumps.
+    w_lo = np.linspace(0.2 * wp, wp, n_grid // 4 + 1)
+    w_hi = np.linspace(wp, w_end, n_grid + 1)
+    m_lo = spectral_moments(w_lo, fn(w_lo), orders=(0, 1, 2))
+    s_hi = fn(w_hi)
+    m = spectral_moments(w_hi, s_hi, orders=(0, 1, 2))
+    m = {n: m[n] + m_lo[n] for n in m}
+    b = 1.25 * wp**4
+    c_tail = float(s_hi[-1]) * w_end**5 * math.exp(b / w_end**4)
     for n in (0, 1, 2):
-        m[n] += s_end * w_end**5 * w_end ** (n - 4) / (4 - n)
+        m[n] += c_tail * (w_end ** (n - 4) / (4 - n) - b * w_end ** (n - 8) / (8 - n))
     wc = float(cutoff_factor) * wp
-    if not wc > 0.2 * wp:
-        raise SeakeepError(f"cutoff_factor must be > 0.2, got {cutoff_factor}")
-    w4 = np.linspace(0.2 * wp, wc, n_grid + 1)
-    m4 = spectral_moments(w4, fn(w4), orders=(4,))[4]
+    if not cutoff_factor >= 1.0:
+        raise SeakeepError(f"cutoff_factor (m4 limit over wp) must be >= 1, got {cutoff_factor}")
+    w4_lo = np.linspace(0.2 * wp, wp, n_grid // 4 + 1)
+    w4_hi = np.linspace(wp, wc, n_grid + 1)
+    m4 = (spectral_moments(w4_lo, fn(w4_lo), orders=(4,))[4]
+          + (spectral_moments(w4_hi, fn(w4_hi), orders=(4,))[4] if wc > wp else 0.0))
     # Peak: the Bretschneider family and JONSWAP peak at wp exactly; search near it.
     wfine = np.linspace(0.8 * wp, 1.25 * wp, 4501)
     w_peak = float(wfine[np.argmax(fn(wfine))])
