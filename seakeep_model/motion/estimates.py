@@ -210,29 +210,35 @@ def lewis_heave_coefficient(beam: ArrayLike, draft: ArrayLike, area: ArrayLike) 
 def smith_effective_depth(half_breadth: ArrayLike, z: ArrayLike, wave_number: float) -> float:
     """Depth d such that rho g za B e^{-k d} is the exact Froude-Krylov heave force of a section.
 
-    half_breadth y(z) >= 0 and z (down +, m) of the starboard half from the keel up to (at
-    least) the waterline z = 0. The undisturbed pressure rho g za e^{-k z} integrated over the
-    submerged contour gives, per unit length, rho g za [B - k int_0^T b(z) e^{-k z} dz] with
-    b = 2y (variation across the beam neglected, as in the book). For a box this is T; for
-    other sections it lies between 0 and T. Returns nan for a dry section.
+    half_breadth y(z) >= 0 and z (down +) of the starboard half, as in hull.Section: distinct
+    z from the keel (closed to the centreline there) up to at least the waterline z = 0.
+    The undisturbed pressure rho g za e^{-k z} integrated over the submerged contour gives,
+    per unit length, rho g za [B - k int_0^T b(z) e^{-k z} dz] with b = 2y (piecewise linear,
+    integrated exactly; the pressure variation across the beam is neglected, as in the book).
+    For a box d is the draft; other sections give less. nan for a dry section.
     """
     y = np.asarray(half_breadth, dtype=float)
     zz = np.asarray(z, dtype=float)
     order = np.argsort(zz)
     zz, y = zz[order], y[order]
-    wet = zz >= 0.0
-    if not np.any(wet) or zz[0] > 0.0:
+    if zz.size < 2 or np.any(np.diff(zz) <= 0.0):
+        raise SeakeepError("section z values must be distinct (at least two points)")
+    if zz[0] > 0.0 or zz[-1] <= 0.0:
         raise SeakeepError("section must reach the waterline z = 0 and go below it")
-    beam = 2.0 * float(np.interp(0.0, zz, y))
-    zw = np.concatenate(([0.0], zz[wet & (zz > 0.0)]))
+    zw = np.concatenate(([0.0], zz[zz > 0.0]))
     bw = 2.0 * np.interp(zw, zz, y)
-    if beam <= 0.0 or zw[-1] <= 0.0:
+    beam = bw[0]
+    if beam <= 0.0:
         return float("nan")
     k = float(wave_number)
+    z0, z1, b0 = zw[:-1], zw[1:], bw[:-1]
+    h = z1 - z0
+    slope = (bw[1:] - b0) / h
     if k == 0.0:
-        return float(np.trapezoid(bw, zw) / beam)  # limit: mean draft area/beam
-    factor = 1.0 - k * float(np.trapezoid(bw * np.exp(-k * zw), zw)) / beam
-    return float(-np.log(factor) / k)
+        return float(np.sum(b0 * h + slope * h**2 / 2.0) / beam)  # limit: area / beam
+    e0 = (np.exp(-k * z0) - np.exp(-k * z1)) / k
+    integral = np.sum(b0 * e0 + slope * (-h * np.exp(-k * z1) / k + e0 / k))
+    return float(-np.log(1.0 - k * integral / beam) / k)
 
 
 def heave_exciting_force(
