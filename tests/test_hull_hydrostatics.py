@@ -1,0 +1,226 @@
+"""Hydrostatics, restoring signs and GZ of seakeep_model.hull, against closed forms and the book."""
+
+import math
+
+import numpy as np
+import pytest
+
+from seakeep_model.hull import Section, load_hull, loads_hull
+from seakeep_model.hull.shapes import (
+    lewis_coefficients,
+    lewis_section,
+    lewis_sigma_range,
+    wigley_section,
+)
+from seakeep_model.units import FT, LB_FORCE
+
+# Wigley sections are sampled at 41 cosine-spaced points: the chord polyline under-estimates
+# the parabolic section area by ~3e-4 relative, so closed forms are met to 1e-3.
+WIGLEY_TOL = 1e-3
+
+
+@pytest.fixture(scope="module")
+def wigley():
+    return load_hull("wigley")
+
+
+@pytest.fixture(scope="module")
+def box():
+    return load_hull("box")
+
+
+def test_wigley_closed_forms(wigley):
+    L, B, T = 100.0, 10.0, 6.25
+    hs = wigley.hydrostatics
+    assert hs.volume == pytest.approx(4.0 / 9.0 * L * B * T, rel=WIGLEY_TOL)
+    assert hs.waterplane_area == pytest.approx(2.0 / 3.0 * L * B, rel=1e-12)  # Simpson exact
+    assert hs.kb == pytest.approx(5.0 / 8.0 * T, rel=WIGLEY_TOL)
+    assert hs.bm_t == pytest.approx(3.0 * B**2 / (35.0 * T), rel=WIGLEY_TOL)
+    assert hs.bm_l == pytest.approx(3.0 * L**2 / (40.0 * T), rel=WIGLEY_TOL)
+    assert hs.lcb == 0.0 and hs.lcf == 0.0 and hs.c35 == 0.0  # fore-aft symmetric
+    # GM from the cog 2 m below the waterline: KG = T - 2
+    assert hs.gm_t == pytest.approx(hs.kb + hs.bm_t - (T - 2.0), rel=1e-12)
+    assert hs.displacement == pytest.approx(1025.0 * hs.volume, rel=1e-12)
+    assert wigley.mass == pytest.approx(hs.displacement, rel=1e-12)  # default mass
+
+
+def test_wigley_section_closed_form():
+    s = wigley_section(0.0, 100.0, 10.0, 6.25, 10.0)
+    assert s.area == pytest.approx(2.0 / 3.0 * 10.0 * 6.25, rel=WIGLEY_TOL)
+    assert s.centroid_depth == pytest.approx(3.0 / 8.0 * 6.25, rel=WIGLEY_TOL)
+    assert (s.beam, s.draft) == (10.0, 6.25)
+    end = wigley_section(50.0, 100.0, 10.0, 6.25, 10.0)
+    assert end.area == 0.0 and end.beam == 0.0 and end.draft == 0.0  # dry (zero-width) end
+
+
+def test_box_exact(box):
+    L, B, T, D, kg = 60.0, 12.0, 3.0, 6.0, 4.0
+    hs = box.hydrostatics
+    # polygon integration of rectangles and Simpson of constants are exact: round-off only
+    assert hs.volume == pytest.approx(L * B * T, rel=1e-12)
+    assert hs.kb == pytest.approx(T / 2, rel=1e-12)
+    assert hs.bm_t == pytest.approx(B**2 / (12 * T), rel=1e-12)
+    assert hs.bm_l == pytest.approx(L**2 / (12 * T), rel=1e-12)
+    assert hs.gm_t == pytest.approx(T / 2 + B**2 / (12 * T) - kg, rel=1e-12)
+    rg = 1025.0 * 9.81
+    assert hs.c33 == pytest.approx(rg * L * B, rel=1e-12)
+    assert hs.c44 == pytest.approx(rg * L * B * T * hs.gm_t, rel=1e-12)  # m = rho V
+    # c55 is about midship = the LCF here, so it equals Delta g GM_L
+    assert hs.c55 == pytest.approx(rg * L * B * T * hs.gm_l, rel=1e-12)
+    assert (hs.block, hs.midship, hs.waterplane) == pytest.approx((1.0, 1.0, 1.0), rel=1e-12)
+    assert box.moulded_depth == D and box.freeboard == D - T
+
+
+def test_book_model_restoring_examples_4_3_and_4_14():
+    """Bhattacharyya Examples 4.3 (c = 2588 lb/ft) and 4.14 (c = 48,306 ft lb/rad about LCG)."""
+    hull = load_hull("book_model")
+    hs = hull.hydrostatics
+    lb_per_ft = FT / LB_FORCE  # N/m -> lb/ft
+    # the book's Simpson sum (1617.8 x 4.8/3) rounds to 2588; our exact arithmetic gives
+    # 2588.5: within the book's rounding of rho g B_x to 161.78 (0.02 %)
+    assert hs.c33 * lb_per_ft == pytest.approx(2588.0, rel=3e-4)
+    assert hs.waterplane_area / FT**2 == pytest.approx(41.47, abs=0.005)  # book A_wp
+    # Example 4.14 takes levers from the LCG (0.48 ft forward): rho g I_L about the LCG
+    xg = hull.cog[0]
+    i_lcg = hs.i_l + hs.waterplane_area * (xg - hs.lcf) ** 2
+    c_book = hull.rho * hull.g * i_lcg / (FT * LB_FORCE)  # N m -> ft lb
+    # book 48,306.2 from rho g B_x rounded to 161.78; the notes recompute 48,308 (4e-5)
+    assert c_book == pytest.approx(48306.2, rel=1e-4)
+    # Simpson over the book's stations: V = 4.8/3 (4*2.944 + 2*2.944 + 4*2.752) ft^3
+    assert hs.volume / FT**3 == pytest.approx(4.8 / 3 * (6 * 2.944 + 4 * 2.752), rel=1e-9)
+
+
+def test_lewis_parametric_honours_coefficients():
+    hull = load_hull("lewis")
+    hs = hull.hydrostatics
+    # the waterplane curve is sampled at 21 stations (Simpson on 1-|xi|^6.7: 1e-3) and the
+    # fine-end sections are clamped into the Lewis range: both below 0.5 %
+    assert hs.block == pytest.approx(0.815, rel=5e-3)
+    assert hs.waterplane == pytest.approx(0.870, rel=5e-3)
+    assert hs.midship == pytest.approx(0.9915, rel=1e-9)  # the midship section is exact
+    assert hs.prismatic == pytest.approx(0.815 / 0.9915, rel=5e-3)
+    # Tasai Table 4: GM = 0.072 m with KG ~ 0.135 m; our symmetric form gets within 5 %
+    assert hs.gm_t == pytest.approx(0.072, rel=0.05)
+
+
+@pytest.mark.parametrize("b_over_t, sigma", [(2.266, 0.993), (2.266, 0.928), (1.0, 0.6),
+                                             (0.3, 0.7), (4.0, 0.98), (1.6, 1.05)])
+def test_lewis_section_keeps_beam_draft_area(b_over_t, sigma):
+    T = 1.0
+    s = lewis_section(0.0, b_over_t * T, T, sigma, 2.0 * T)
+    assert s.beam == pytest.approx(b_over_t * T, rel=1e-12)
+    assert s.draft == pytest.approx(T, rel=1e-12)
+    assert s.area == pytest.approx(sigma * b_over_t * T * T, rel=1e-9)  # bisection to 1e-9+
+    assert np.all(np.diff(s.z) < 0) and np.all(s.y >= 0)
+
+
+def test_lewis_circle_and_range():
+    a1, a3, scale = lewis_coefficients(2.0, 1.0, math.pi / 4)  # half-immersed circle R = 1
+    assert (a1, a3, scale) == pytest.approx((0.0, 0.0, 1.0), abs=1e-12)
+    lo, hi = lewis_sigma_range(1.0)
+    assert lo == pytest.approx(3 * math.pi / 32) and hi == pytest.approx(12 * math.pi / 32)
+    with pytest.raises(ValueError):
+        lewis_section(0.0, 2.0, 1.0, 0.2, 2.0)  # below the Lewis range
+
+
+def _wedge_hull():
+    """Asymmetric offsets hull: box sections whose beam grows linearly forward (lcf > 0)."""
+    xs = np.linspace(-20.0, 20.0, 9)
+    stations = "\n".join(
+        f"[[geometry.stations]]\nx = {x}\npoints = [[{2.0 + 0.05 * (x + 20)}, 2.0], "
+        f"[{2.0 + 0.05 * (x + 20)}, -2.0]]" for x in xs)
+    text = f"""
+[ship]
+name = "wedge"
+[geometry]
+kind = "offsets"
+{stations}
+[mass]
+cog = [0.0, 0.0, 0.0]
+gyradius = [2.0, 10.0, 10.0]
+"""
+    return loads_hull(text)
+
+
+def _wet_volume_and_moment(hull, heave, pitch):
+    """Volume and x-moment below the waterline of a hull heaved (down) and pitched (bow up)."""
+    from seakeep_model.hull.hydrostatics import integrate
+
+    x = hull.stations
+    # a body point at x is immersed deeper by heave - x pitch; the body-frame waterline is
+    # at z = -(heave - x pitch)
+    areas = np.array([s.submerged(-(heave - s.x * pitch)).area for s in hull.sections])
+    return integrate(areas, x), integrate(areas * x, x)
+
+
+def test_c35_sign_weight_aft_trims_by_the_stern():
+    """c35 = -rho g Awp lcf: a weight aft of the LCF trims by the stern (pitch > 0, bow up)."""
+    hull = _wedge_hull()
+    hs = hull.hydrostatics
+    assert hs.lcf > 0.0 and hs.c35 < 0.0
+    assert hs.c35 == pytest.approx(-hull.rho * hull.g * hs.waterplane_area * hs.lcf, rel=1e-12)
+    c = np.array([[hs.c33, hs.c35], [hs.c35, hs.c55]])
+    w = 1000.0 * hull.g  # weight added, N
+    rg = hull.rho * hull.g
+    v0, m0 = _wet_volume_and_moment(hull, 0.0, 0.0)
+    for x_w in (-15.0, hs.lcf, 15.0):
+        # weight down (+z) at x_w: force w, pitch moment M5 = -x_w w (bow-up positive)
+        heave, pitch = np.linalg.solve(c, [w, -x_w * w])
+        assert heave > 0.0  # sinks
+        if x_w < hs.lcf:
+            assert pitch > 0.0  # bow up: trim by the stern
+        elif x_w > hs.lcf:
+            assert pitch < 0.0  # trim by the head
+        else:
+            assert abs(pitch) < 1e-12 * heave / hull.length  # over the LCF: parallel sinkage
+        # the hull really floats there. Box sections are wall-sided, so the re-immersed
+        # sections are linear in the immersion and these balances are exact (round-off):
+        v, mx = _wet_volume_and_moment(hull, heave, pitch)
+        assert rg * (v - v0) == pytest.approx(w, rel=1e-9)
+        # body-frame moment of the added buoyancy = the weight's moment plus the pitch lever
+        # of the upright buoyancy (the -rho g V z_B term of c55)
+        assert rg * (mx - m0) == pytest.approx(x_w * w - rg * hs.volume * hs.z_b * pitch,
+                                               rel=1e-9)
+
+
+def test_c55_about_midship_with_gravity_terms(box):
+    hs = box.hydrostatics
+    rg = box.rho * box.g
+    i_l0 = hs.i_l + hs.waterplane_area * hs.lcf**2
+    expect = rg * (i_l0 - hs.volume * hs.z_b) + box.mass * box.g * box.cog[2]
+    assert hs.c55 == pytest.approx(expect, rel=1e-12)
+
+
+def test_gz_box_wall_sided_exact(box):
+    """GZ = sin(phi)(GM + BM tan^2(phi)/2) until the deck edge immerses (tan phi = 2f/B)."""
+    hs = box.hydrostatics
+    phi_deck = math.degrees(math.atan(2 * box.freeboard / box.beam))  # 26.57 deg
+    heel = np.array([0.5, 5.0, 10.0, 15.0, 20.0, 25.0, 26.0])
+    assert heel.max() < phi_deck
+    r = np.radians(heel)
+    exact = np.sin(r) * (hs.gm_t + hs.bm_t * np.tan(r) ** 2 / 2)
+    # exact polygon clipping; brentq on the sinkage to 1e-12 of the hull size
+    np.testing.assert_allclose(box.gz(heel), exact, rtol=1e-8, atol=1e-10)
+    # beyond deck-edge immersion the wall-sided formula over-predicts
+    r40 = math.radians(40.0)
+    assert box.gz(40.0) < math.sin(r40) * (hs.gm_t + hs.bm_t * math.tan(r40) ** 2 / 2)
+
+
+def test_gz_small_angle_and_symmetry(wigley):
+    gm = wigley.hydrostatics.gm_t
+    heel = np.array([0.5, 1.0, 2.0])
+    gz = wigley.gz(heel)
+    # GZ - GM sin(phi) is O(phi^3) (BM tan^2/2 term): below 2e-3 relative up to 2 deg
+    np.testing.assert_allclose(gz, gm * np.sin(np.radians(heel)), rtol=2e-3)
+    np.testing.assert_allclose(wigley.gz(-heel), -gz, rtol=1e-9, atol=1e-12)  # port = stbd
+    assert wigley.gz(0.0) == pytest.approx(0.0, abs=1e-12)
+
+
+def test_section_submerged_rereferences_to_the_new_waterline():
+    s = Section(0.0, np.array([1.0, 1.0, 1.0]), np.array([2.0, 0.0, -1.0]))
+    assert s.area == pytest.approx(4.0)
+    deeper = s.submerged(-0.5)  # waterline 0.5 m higher on the hull
+    assert deeper.area == pytest.approx(5.0) and deeper.draft == pytest.approx(2.5)
+    assert s.submerged(3.0).area == 0.0  # waterline below the keel: dry
+    a, cy, cz = s.immersed(0.0, 0.0)
+    assert (a, cy, cz) == pytest.approx((4.0, 0.0, 1.0))
