@@ -7,12 +7,15 @@ z down, roll positive starboard down), moments about O1 (the waterline point on 
 centreplane). The hydrodynamic force on the section is F_i = -a_ij x_j'' - b_ij x_j'.
 
   a33, b33  heave                 a22, b22  sway
-  a44, b44  roll about O1         a24, b24  roll moment about O1 per unit sway acceleration /
-                                            velocity (= sway force per unit roll acc./vel.)
-  l_eta = -a24/a22, l_w = -b24/b22: Tasai's levers from O1, downward positive (the depth
-            at which the sway added-mass / damping force acts). The minus sign is the body-axis
-            sign: a sway force acting below O1 gives a negative a24 when y is to starboard and
-            z down. N_theta = b44 = b22 l_w^2 holds exactly in 2-D potential flow.
+  a44, b44  roll about O1 (sign-free: F4 = -a44 phi'' - b44 phi')
+  a24, b24  sway-roll coupling about O1 in Tasai's sign: a24 = m' l_eta = a22 l_eta,
+            b24 = N l_w = b22 l_w, with l_eta = a24/a22, l_w = b24/b22 Tasai's levers from
+            O1, downward positive (the depth at which the sway added-mass / damping force
+            acts). In body axes (y starboard, z down, roll + starboard down) the coupling
+            coefficient of F_i = -a_ij x_j'' is A24 = A42 = -a24 (and B24 = -b24), because a
+            starboard force acting below O1 heels the section port-down.
+            Shift to G at depth d = O1G below O1: m'(l_eta - d) = a24 - d a22,
+            I'_G = a44 - 2 d a24 + d^2 a22. N_theta = b44 = b22 l_w^2 exactly in 2-D.
   a33_inf, a22_inf, a44_inf, a24_inf: omega -> infinity (phi = 0 on the free surface).
 
 method: "lewis" (Lewis form fitted to B, T, sigma = A/(B T); Ursell-Tasai multipoles),
@@ -52,7 +55,7 @@ class SectionCoefficients:
     b22: np.ndarray
     a44: np.ndarray              # kg m^2/m about O1
     b44: np.ndarray              # N m s/m
-    a24: np.ndarray              # kg m/m about O1 (body-axis sign, see module doc)
+    a24: np.ndarray              # kg m/m about O1, Tasai sign a22*l_eta (see module doc)
     b24: np.ndarray              # N s/m
     l_eta: np.ndarray            # (S, W) m, from O1, downward positive
     l_w: np.ndarray
@@ -157,8 +160,8 @@ def compute_sections(sections: Sequence[Any], omega: Any, rho: float = 1025.0,
 def _levers(out: dict[str, np.ndarray], i: int) -> None:
     a22, b22 = out["a22"][i], out["b22"][i]
     with np.errstate(divide="ignore", invalid="ignore"):
-        out["l_eta"][i] = np.where(a22 != 0.0, -out["a24"][i] / a22, 0.0)
-        out["l_w"][i] = np.where(b22 > 0.0, -out["b24"][i] / b22, 0.0)
+        out["l_eta"][i] = np.where(a22 != 0.0, out["a24"][i] / a22, 0.0)
+        out["l_w"][i] = np.where(b22 > 0.0, out["b24"][i] / b22, 0.0)
 
 
 def _fill_lewis(i: int, fit: LewisFit, w: np.ndarray, rho: float, g: float,
@@ -167,9 +170,9 @@ def _fill_lewis(i: int, fit: LewisFit, w: np.ndarray, rho: float, g: float,
     out["a33"][i], out["b33"][i] = r.a33, r.b33
     out["a22"][i], out["b22"][i] = r.a22, r.b22
     out["a44"][i], out["b44"][i] = r.a44, r.b44
-    # reciprocity a24 = a42 holds to the truncation error; report the mean
-    out["a24"][i] = 0.5 * (r.a24 + r.a42)
-    out["b24"][i] = 0.5 * (r.b24 + r.b42)
+    # body-axis reciprocity A24 = A42 holds to the truncation error; the mean, Tasai sign
+    out["a24"][i] = -0.5 * (r.a24 + r.a42)
+    out["b24"][i] = -0.5 * (r.b24 + r.b42)
     out["heave_wave_ratio"][i] = r.heave_wave_ratio
     out["sway_wave_ratio"][i] = r.sway_wave_ratio
     _levers(out, i)
@@ -177,7 +180,7 @@ def _fill_lewis(i: int, fit: LewisFit, w: np.ndarray, rho: float, g: float,
     inf["a33_inf"][i] = heave_added_mass_inf(fit, rho)      # closed form (exact)
     inf["a44_inf"][i] = roll_added_inertia_inf(fit, rho)    # closed form (exact)
     inf["a22_inf"][i] = lim.a22
-    inf["a24_inf"][i] = lim.a42
+    inf["a24_inf"][i] = -lim.a42
 
 
 def _fill_frank(i: int, offsets: tuple[np.ndarray, np.ndarray], w: np.ndarray, rho: float,
@@ -189,9 +192,9 @@ def _fill_frank(i: int, offsets: tuple[np.ndarray, np.ndarray], w: np.ndarray, r
     for k in ("a33", "b33", "a22", "b22", "a44", "b44", "heave_wave_ratio",
               "sway_wave_ratio"):
         out[k][i] = getattr(r, k)
-    out["a24"][i] = 0.5 * (r.a24 + r.a42)
-    out["b24"][i] = 0.5 * (r.b24 + r.b42)
+    out["a24"][i] = -0.5 * (r.a24 + r.a42)
+    out["b24"][i] = -0.5 * (r.b24 + r.b42)
     _levers(out, i)
     lim = solve_frank_infinite(y, z, rho)
     inf["a33_inf"][i], inf["a22_inf"][i] = lim.a33, lim.a22
-    inf["a44_inf"][i], inf["a24_inf"][i] = lim.a44, lim.a42
+    inf["a44_inf"][i], inf["a24_inf"][i] = lim.a44, -lim.a42
