@@ -1,0 +1,82 @@
+"""Excitation from wave components: the Python reference of the FMU runtime."""
+
+import numpy as np
+import pytest
+
+from seakeep_model.errors import SeakeepError
+from seakeep_model.motion.excitation import ExcitationTable, excitation_force, wave_elevation
+from seakeep_model.motion.timedomain import regular_wave
+from seakeep_model.symbolic.synthetic import synthetic_database
+
+
+@pytest.fixture(scope="module")
+def table():
+    return ExcitationTable.from_database(synthetic_database())
+
+
+def test_grid_points_are_reproduced_and_between_them_linear(table):
+    x = table.interpolate(table.omega[[3, 10]], table.heading_deg[[2, 5]], table.speed[1])
+    np.testing.assert_allclose(x[0], table.rao[1, 2, 3])
+    np.testing.assert_allclose(x[1], table.rao[1, 5, 10])
+    # midway in omega, heading and speed: the mean of the 8 corners (trilinear)
+    w = 0.5 * (table.omega[3] + table.omega[4])
+    mu = 0.5 * (table.heading_deg[2] + table.heading_deg[3])
+    u = 0.5 * (table.speed[0] + table.speed[1])
+    corners = table.rao[0:2, 2:4, 3:5].reshape(-1, 6).mean(axis=0)
+    np.testing.assert_allclose(table.interpolate([w], [mu], u)[0], corners)
+
+
+def test_outside_the_table(table):
+    lo = table.interpolate([0.01], [180.0], 0.0)[0]
+    np.testing.assert_allclose(lo, table.rao[0, -1, 0])  # long waves: first value held
+    hi = table.interpolate([table.omega[-1] * 1.01], [180.0], 0.0)[0]
+    assert np.all(hi == 0)  # short waves: no force
+    fast = table.interpolate([1.0], [120.0], 99.0)
+    np.testing.assert_allclose(fast, table.interpolate([1.0], [120.0], table.speed[-1]))
+
+
+def test_port_starboard_symmetry_of_negative_headings(table):
+    stbd = table.interpolate([0.9], [60.0], 0.0)[0]
+    port = table.interpolate([0.9], [-60.0], 0.0)[0]
+    np.testing.assert_allclose(port, stbd * np.array([1, -1, 1, -1, 1, -1]))
+    np.testing.assert_allclose(table.interpolate([0.9], [300.0], 0.0)[0], port)  # wrap
+
+
+def test_regular_wave_force_is_the_rao_times_the_elevation_phasor(table):
+    a, w, mu, eps = 1.5, 0.8, 150.0, 0.4
+    comps = regular_wave(a, w, mu, eps)
+    k = comps[4][0]
+    t = np.linspace(0, 30, 301)
+    speed = 5.0
+    f = excitation_force(table, comps, t, speed)
+    we = w - k * speed * np.cos(np.radians(mu))
+    x = table.interpolate([w], [mu], speed)[0]
+    expect = np.real(a * x[None, :] * np.exp(1j * (we * t[:, None] - eps)))
+    np.testing.assert_allclose(f, expect, atol=1e-9 * np.max(np.abs(expect)))
+    # the elevation at the origin is Re{a e^{i(we t - eps)}}: the force leads it by arg X
+    zeta = wave_elevation(comps, t, speed=speed)
+    np.testing.assert_allclose(zeta, a * np.cos(we * t - eps), atol=1e-12)
+
+
+def test_elevation_agrees_with_the_waves_package():
+    from seakeep_model.waves import elevation, synthesize_components
+
+    comps = synthesize_components("jonswap", hs=2.0, tp=8.0, direction_deg=135.0,
+                                  spreading=4.0, n=30, seed=2, duration=600.0)
+    t = np.linspace(0.0, 100.0, 501)
+    np.testing.assert_allclose(wave_elevation(comps, t, 30.0, -4.0, speed=6.0),
+                               elevation(comps, t, 30.0, -4.0, speed=6.0), atol=1e-12)
+
+
+def test_travelled_distance_gives_the_same_phase_at_constant_speed(table):
+    comps = regular_wave(1.0, 0.9, 170.0)
+    t = np.linspace(0, 20, 51)
+    f1 = excitation_force(table, comps, t, 4.0)
+    f2 = excitation_force(table, comps, t, 4.0, distance=4.0 * t)
+    np.testing.assert_allclose(f1, f2, atol=1e-9 * np.max(np.abs(f1)))
+
+
+def test_mismatched_components_are_a_clear_error(table):
+    with pytest.raises(SeakeepError, match="components"):
+        excitation_force(table, (np.ones(2), np.ones(3), np.ones(2), np.ones(2), np.ones(2)),
+                         np.zeros(1), 0.0)
