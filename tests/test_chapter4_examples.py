@@ -3,20 +3,16 @@
 Units: ft, s, long tons (2240 lb) or lb, g = 32.2 ft/s^2 (reference notes
 uncoupled_heave_pitch_roll.md, Sec. 3). Each tolerance states the book's rounding.
 Strip-integral examples are in test_chapter4_examples_strip.py, decay examples in
-test_decay.py.
+test_decay.py. Mass properties (Examples 4.10, 4.11, the weight removal after 4.20) use
+seakeep_model.hull.mass and the encounter frequency seakeep_model.waves (deep water: the
+book's we = w - (w^2 U/g) cos mu), the one place each of those lives.
 """
 
 import numpy as np
 import pytest
 
-from seakeep_model.motion.estimates import (
-    add_weight,
-    encounter_frequency_deep,
-    froude_scale,
-    heave_period_from_form,
-    roll_period,
-    synchronous_heading_deg,
-)
+from seakeep_model.hull.mass import MassProperties, Weight, ballast_offset_for_gyradius
+from seakeep_model.motion.estimates import froude_scale, heave_period_from_form, roll_period
 from seakeep_model.motion.harmonic import add_harmonics
 from seakeep_model.motion.oscillator import (
     Oscillator,
@@ -26,6 +22,7 @@ from seakeep_model.motion.oscillator import (
     peak_tuning,
     phase_lag_deg,
 )
+from seakeep_model.waves import encounter_frequency, heading_for_encounter_frequency
 
 G = 32.2  # ft/s^2, the book's gravity
 TON = 2240.0  # lb per long ton
@@ -150,44 +147,41 @@ def test_example_4_10_ballasting_a_model_to_the_pitch_gyradius():
     # 11.5 lb model with two 2-lb weights 10 in fore and aft of the CG has k_yy = 12 in;
     # wanted k_yy = 0.25 x 60 in = 15 in: how far out must the weights go? Book: r = 18.3 in
     # from 4 r^2 = 1335 with I rounded to 2590 - 1655 (exact 18.24 in; the notes' 18.27)
-    from scipy.optimize import brentq
-
-    def k_yy(r):
-        m, g0, inertia = 11.5, np.zeros(3), np.array([0.0, 11.5 * 12.0**2, 0.0])
-        for x_old, x_new in ((10.0, r), (-10.0, -r)):
-            m, g0, inertia = add_weight(m, g0, inertia, -2.0, [x_old, 0, 0])
-            m, g0, inertia = add_weight(m, g0, inertia, 2.0, [x_new, 0, 0])
-        return np.sqrt(inertia[1] / m)
-
-    r = brentq(lambda r: k_yy(r) - 15.0, 10.0, 30.0)
-    assert r == pytest.approx(np.sqrt((11.5 * 15**2 - 11.5 * 12**2 + 400) / 4), rel=1e-9)
-    assert r == pytest.approx(18.3, abs=0.07)  # book's rounding of I to 3 figures
+    r = ballast_offset_for_gyradius(11.5, 12.0, 15.0, 2.0, 10.0)
+    assert r == pytest.approx(np.sqrt((11.5 * 15**2 - 11.5 * 12**2 + 400) / 4), rel=1e-12)
+    assert r == pytest.approx(18.3, abs=0.07)  # the book's rounding of I to 3 figures
+    # moving the pair there with the general weight-shift gives k_yy = 15 in
+    props = MassProperties.from_gyradius(11.5, [0, 0, 0], [12.0, 12.0, 12.0])
+    for x in (10.0, -10.0):
+        props = props.shift(Weight(2.0, [x, 0, 0]), [np.sign(x) * r, 0, 0])
+    assert props.gyradius[1] == pytest.approx(15.0, rel=1e-12)
 
 
 def test_example_4_11_weight_shift_new_cg_and_radii_of_gyration():
     # L = 500 ft, B = 70 ft, 13,000 tons; CG 10 ft aft of midship, 30 ft above keel;
     # kxx = 0.40 B, kyy = kzz = 0.25 L. 200 tons at (100 fwd, 5 stbd, 50 up) moved to
     # (50 fwd, 10 stbd, 20 up). Axes: x fwd of midship, y stbd, z above keel; masses tons/g.
-    mass = 13000.0 / G
-    cog = np.array([-10.0, 0.0, 30.0])
-    inertia = mass * np.array([28.0**2, 125.0**2, 125.0**2])
-    w = 200.0 / G
-    # book integers to the unit; relative 2e-6 covers its rounding of the CG shifts
-    m1, cog1, i1 = add_weight(mass, cog, inertia, -w, [100.0, 5.0, 50.0])
-    i1_old_axes = inertia - w * np.array([5**2 + 20**2, 110**2 + 20**2, 110**2 + 5**2])
-    assert i1_old_axes == pytest.approx([313_882, 6_230_590, 6_232_919], rel=2e-6)
-    assert 250.0 - cog1[0] == pytest.approx(261.72, abs=0.005)  # ft from FP
-    assert cog1[1] == pytest.approx(-0.08, abs=0.005) and cog1[2] == pytest.approx(29.69, abs=0.005)
-    assert i1 == pytest.approx([313_841, 6_229_376, 6_231_740], rel=2e-6)
-    m2, cog2, i2 = add_weight(m1, cog1, i1, w, [50.0, 10.0, 20.0])
-    assert 250.0 - cog2[0] == pytest.approx(260.77, abs=0.005)
-    assert cog2[1] == pytest.approx(0.08, abs=0.005) and cog2[2] == pytest.approx(29.54, abs=0.005)
-    # final I_yy printed 6,253,267 is OCR-doubtful (notes: likely 6,253,247); I_xx, I_zz legible
-    assert i2[0] == pytest.approx(315_036, rel=2e-6)
-    assert i2[2] == pytest.approx(6_255_657, rel=2e-6)
-    assert i2[1] == pytest.approx(6_253_247, rel=2e-6)
+    props = MassProperties.from_gyradius(13000.0 / G, [-10.0, 0.0, 30.0], [28.0, 125.0, 125.0])
+    item = Weight(200.0 / G, [100.0, 5.0, 50.0])
+    # removal, about the old CG (book integers to the unit; relative 2e-6 covers its
+    # rounding of the CG shifts)
+    about_old = np.diag(props.inertia) - np.diag(
+        200.0 / G * (np.dot(item.position - props.cog, item.position - props.cog) * np.eye(3)
+                     - np.outer(item.position - props.cog, item.position - props.cog)))
+    assert about_old == pytest.approx([313_882, 6_230_590, 6_232_919], rel=2e-6)
+    removed = props.remove(item)
+    assert 250.0 - removed.cog[0] == pytest.approx(261.72, abs=0.005)  # ft from FP
+    assert removed.cog[1] == pytest.approx(-0.08, abs=0.005)
+    assert removed.cog[2] == pytest.approx(29.69, abs=0.005)
+    assert np.diag(removed.inertia) == pytest.approx([313_841, 6_229_376, 6_231_740], rel=2e-6)
+    final = removed.add(Weight(200.0 / G, [50.0, 10.0, 20.0]))
+    assert 250.0 - final.cog[0] == pytest.approx(260.77, abs=0.005)
+    assert final.cog[1] == pytest.approx(0.08, abs=0.005)
+    assert final.cog[2] == pytest.approx(29.54, abs=0.005)
+    # final I_yy printed 6,253,267 is OCR-doubtful (notes: 6,253,247); I_xx, I_zz legible
+    assert np.diag(final.inertia) == pytest.approx([315_036, 6_253_247, 6_255_657], rel=2e-6)
     # k_zz printed 124.48 ft; k_xx, k_yy illegible: the notes' recomputed 27.93, 124.45
-    assert np.sqrt(i2 / m2) == pytest.approx([27.93, 124.45, 124.48], abs=0.005)
+    assert final.gyradius == pytest.approx([27.93, 124.45, 124.48], abs=0.005)
 
 
 # ---------------------------------------------------------------------------------- pitch
@@ -244,10 +238,11 @@ def test_example_after_4_20_period_after_removing_a_weight():
     assert virtual == pytest.approx(810_000, rel=1e-3)  # book rounds 810,569 to 810,000
 
     def new_period(virtual_inertia):
-        dry = [virtual_inertia / 1.2, 0.0, 0.0]
-        m, cog, inertia = add_weight(20000.0 / G, np.zeros(3), dry, -60.0 / G, [0, 0, 40])
-        assert -cog[2] == pytest.approx(0.12, abs=0.005)  # CG moves 0.12 ft down
-        return 2 * np.pi * np.sqrt(1.2 * inertia[0] / (m * G * 4.0))
+        props = MassProperties.from_gyradius(
+            20000.0 / G, [0, 0, 0], [np.sqrt(virtual_inertia / 1.2 / (20000.0 / G)), 1.0, 1.0])
+        props = props.remove(Weight(60.0 / G, [0.0, 0.0, 40.0]))
+        assert -props.cog[2] == pytest.approx(0.12, abs=0.005)  # CG moves 0.12 ft down
+        return 2 * np.pi * np.sqrt(1.2 * props.inertia[0, 0] / (props.mass * G * 4.0))
 
     # book 19.98 s (2 decimals) from its rounded I' = 810,000 (19.979) ...
     assert new_period(810_000.0) == pytest.approx(19.98, abs=0.005)
@@ -273,12 +268,12 @@ def test_example_4_24_heading_for_synchronous_rolling():
     # T_phi = 15 s, V = 35 kn (1.689 ft/s per kn), L_w = 900 ft
     w = np.sqrt(2 * np.pi * G / 900.0)
     assert w == pytest.approx(0.474, abs=0.0005)
-    mu = synchronous_heading_deg(w, 2 * np.pi / 15, 35 * 1.689, G)
+    mu = heading_for_encounter_frequency(w, 2 * np.pi / 15, 35 * 1.689, g=G)
     # book prints 82.5 deg; its own numbers give cos mu = 0.1334, mu = 82.3 deg (both with
     # the rounded 0.474/0.419 and exactly): the book rounds to half a degree
     assert mu == pytest.approx(82.3, abs=0.05)
     assert abs(mu - 82.5) < 0.25
-    assert float(encounter_frequency_deep(w, 35 * 1.689, mu, G)) == pytest.approx(2 * np.pi / 15)
+    assert float(encounter_frequency(w, 35 * 1.689, mu, g=G)) == pytest.approx(2 * np.pi / 15)
 
 
 def test_example_4_25_undamped_forced_roll_in_beam_seas():
@@ -321,8 +316,8 @@ def test_example_4_26_roll_magnification_table_and_maximum_roll():
     assert osc.damping_factor == pytest.approx(0.089, abs=0.0005)
     speed = 20 * 1.689  # 33.78 ft/s
     omega = np.array(sorted(TABLE_4_16))
-    we = encounter_frequency_deep(omega, speed, 150.0, G)
-    assert float(encounter_frequency_deep(0.60, speed, 150.0, G)) == pytest.approx(0.927, 5e-4)
+    we = encounter_frequency(omega, speed, 150.0, g=G)
+    assert float(encounter_frequency(0.60, speed, 150.0, g=G)) == pytest.approx(0.927, abs=5e-4)
     lam = we / 0.405  # the book divides by its rounded 0.405, with kappa = 0.089
     mu = magnification(lam, 0.089)
     for i, w in enumerate(omega):
@@ -332,8 +327,8 @@ def test_example_4_26_roll_magnification_table_and_maximum_roll():
             assert lam[i] == pytest.approx(lam_book, abs=0.004)
         assert mu[i] == pytest.approx(mu_book, abs=0.0006)  # 3-decimal rounding
     # the unrounded table row at omega = 0.30 (OCR garbled): Lambda 0.943, mu 4.965
-    assert float(magnification(float(encounter_frequency_deep(0.3, speed, 150, G)) / 0.405,
-                               0.089)) == pytest.approx(4.965, abs=0.0005)
+    lam_03 = float(encounter_frequency(0.3, speed, 150.0, g=G)) / 0.405
+    assert float(magnification(lam_03, 0.089)) == pytest.approx(4.965, abs=0.0005)
     # (b) maximum: Lambda = sqrt(1 - 2 kappa^2) = 0.992, mu_max = 5.64
     assert float(peak_tuning(0.089)) == pytest.approx(0.992, abs=0.0005)
     assert float(peak_magnification(0.089)) == pytest.approx(5.64, abs=0.005)

@@ -9,7 +9,6 @@ import numpy as np
 import pytest
 
 from seakeep_model.motion.estimates import (
-    encounter_frequency_deep,
     heave_added_mass,
     heave_damping,
     heave_exciting_force,
@@ -25,6 +24,7 @@ from seakeep_model.motion.estimates import (
     roll_moment_coefficient,
     smith_effective_depth,
 )
+from seakeep_model.waves import encounter_frequency
 
 G = 32.2
 RHO = 1.9384  # fresh water, Example 4.3
@@ -47,8 +47,8 @@ def test_example_4_1_encounter_frequency_and_heave_added_mass():
     omega = np.sqrt(2 * np.pi * G / 19.20)
     assert omega == pytest.approx(3.245, abs=0.0015)  # book truncates 3.2461 to 3.245
     # head sea, u = 4.788 ft/s; book 4.811 from the rounded 3.245 (4.813 unrounded)
-    assert float(encounter_frequency_deep(3.245, 4.788, 180.0, G)) == pytest.approx(4.811, 5e-4)
-    assert float(encounter_frequency_deep(omega, 4.788, 180.0, G)) == pytest.approx(4.813, 5e-4)
+    assert float(encounter_frequency(3.245, 4.788, 180.0, g=G)) == pytest.approx(4.811, 5e-4)
+    assert float(encounter_frequency(omega, 4.788, 180.0, g=G)) == pytest.approx(4.813, 5e-4)
     assert OMEGA_E**2 * B / (2 * G) == pytest.approx(0.932, abs=0.0005)
     added = heave_added_mass(X_MID, BEAM, C_LEWIS, RHO)
     # book: SUM 47.246 -> dM = 75.6 lb-s^2/ft (3 figures), = 0.86 of the model mass

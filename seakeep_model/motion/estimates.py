@@ -23,8 +23,10 @@ are inputs here (the project's sections module computes them for real hulls). Th
 wave-damping chart d_phi (Fig. 4.28, Example 4.19) is illegible in the notes and is NOT
 implemented. Heading mu follows the project: 180 deg head seas, 90 deg beam seas.
 
-Encounter frequency: seakeep_model.waves had no encounter_frequency when this was written, so
-`encounter_frequency_deep` is a local deep-water function in the book's form.
+Not here, to keep one place for each piece of logic: the encounter frequency and the heading
+for synchronism (seakeep_model.waves.encounter_frequency, heading_for_encounter_frequency:
+in deep water exactly the book's we = w - (w^2 U/g) cos mu), mass properties, weight changes,
+ballasting and Kato's virtual roll gyradius (seakeep_model.hull.mass).
 
 `natural_periods(hull)` estimates the uncoupled natural periods of a seakeep_model.hull.Hull;
 see its docstring for the method.
@@ -41,6 +43,7 @@ from scipy.integrate import simpson
 from scipy.optimize import brentq
 
 from seakeep_model.errors import SeakeepError
+from seakeep_model.hull.mass import virtual_roll_gyradius
 
 ArrayLike = float | np.ndarray
 
@@ -50,8 +53,6 @@ ROLL_ADDED_INERTIA_FRACTION = 0.20
 
 __all__ = [
     "ROLL_ADDED_INERTIA_FRACTION",
-    "add_weight",
-    "encounter_frequency_deep",
     "froude_scale",
     "heave_added_mass",
     "heave_damping",
@@ -60,7 +61,6 @@ __all__ = [
     "heave_period_from_form",
     "heave_restoring",
     "integrate_stations",
-    "kato_virtual_roll_gyradius",
     "lewis_heave_coefficient",
     "natural_period_estimates",
     "natural_periods",
@@ -75,7 +75,6 @@ __all__ = [
     "sectional_added_mass",
     "sectional_heave_damping",
     "smith_effective_depth",
-    "synchronous_heading_deg",
 ]
 
 
@@ -339,35 +338,8 @@ def roll_moment_coefficient(
 
 
 # --------------------------------------------------------------------------------------------
-# Encounter, synchronism, scaling, periods
+# Scaling and periods
 # --------------------------------------------------------------------------------------------
-
-
-def encounter_frequency_deep(
-    omega: ArrayLike, speed: float, heading_deg: ArrayLike, g: float
-) -> np.ndarray:
-    """we = w - (w^2 U/g) cos mu, deep water, as the book writes it (Examples 4.1, 4.24, 4.26).
-
-    mu = 180 deg head seas (we > w), 0 following; may be <= 0 in following seas.
-    """
-    w = np.asarray(omega, dtype=float)
-    return w - w**2 * speed / g * np.cos(np.radians(heading_deg))
-
-
-def synchronous_heading_deg(omega: float, omega_n: float, speed: float, g: float) -> float:
-    """Heading mu in [0, 180] deg at which the encounter frequency equals omega_n (Ex. 4.24).
-
-    cos mu = (w - wn) g / (w^2 U); the mirror heading -mu (360 - mu) is also synchronous.
-    Raises SeakeepError if no heading reaches synchronism at this speed.
-    """
-    if speed <= 0.0 or omega <= 0.0:
-        raise SeakeepError("synchronous heading needs speed > 0 and omega > 0")
-    cos_mu = (omega - omega_n) * g / (omega**2 * speed)
-    if abs(cos_mu) > 1.0:
-        raise SeakeepError(
-            f"no heading gives synchronism (cos mu = {cos_mu:.3f}); change speed instead"
-        )
-    return float(np.degrees(np.arccos(cos_mu)))
 
 
 # exponent of the Froude scale ratio lambda for each kind of quantity (model -> ship)
@@ -437,55 +409,6 @@ def roll_period(virtual_gyradius: float, gm: float, g: float) -> float:
     return float(2.0 * np.pi * virtual_gyradius / np.sqrt(g * gm))
 
 
-def kato_virtual_roll_gyradius(
-    beam: float, block: float, deck_area_coefficient: float, effective_depth: float,
-    draft: float, f: float = 0.125,
-) -> float:
-    """Virtual roll gyradius k'_xx of a merchant ship by Kato's empirical formula (book 4.19u).
-
-    (k'/B)^2 = f [C_B C_u + 1.10 C_u (1 - C_B)(H0/d - 2.20) + H0^2/B^2]
-    C_u = upper-deck area / (L B); H0 = depth + superstructure lateral area / L_pp; d = draft.
-    f = 0.125 passenger/cargo, 0.133 tankers, 0.200 bonito fishing vessels.
-    UNCERTAIN: the notes say the 1.10 and the bracket structure are recalled, not read; verify
-    against Kato's paper before relying on it. Not used by `natural_periods`.
-    """
-    bracket = (block * deck_area_coefficient
-               + 1.10 * deck_area_coefficient * (1.0 - block) * (effective_depth / draft - 2.20)
-               + effective_depth**2 / beam**2)
-    if f * bracket <= 0.0:
-        raise SeakeepError("Kato bracket is not positive for these inputs")
-    return float(beam * np.sqrt(f * bracket))
-
-
-# --------------------------------------------------------------------------------------------
-# Mass properties (Examples 4.10, 4.11 and the weight-removal example after 4.20)
-# --------------------------------------------------------------------------------------------
-
-
-def add_weight(
-    mass: float, cog: ArrayLike, inertia: ArrayLike, added_mass: float, position: ArrayLike
-) -> tuple[float, np.ndarray, np.ndarray]:
-    """Add (added_mass > 0) or remove (< 0) a point mass; return (mass, cog, inertia about new cog).
-
-    inertia: (3,) moments Ixx, Iyy, Izz about the old cog (own inertia of the point neglected).
-    Steps as in Example 4.11: I about the old cog +/- m r_perp^2, then the new cog, then the
-    parallel-axis transfer I_new = I - M_new h_perp^2. Units consistent (book: tons/g, ft).
-    """
-    g0 = np.asarray(cog, dtype=float)
-    p = np.asarray(position, dtype=float)
-    i0 = np.asarray(inertia, dtype=float)
-    new_mass = mass + added_mass
-    if new_mass <= 0.0:
-        raise SeakeepError("cannot remove more mass than there is")
-    r = p - g0
-    perp = np.array([r[1] ** 2 + r[2] ** 2, r[0] ** 2 + r[2] ** 2, r[0] ** 2 + r[1] ** 2])
-    i_old_axes = i0 + added_mass * perp
-    g1 = (mass * g0 + added_mass * p) / new_mass
-    h = g1 - g0
-    h_perp = np.array([h[1] ** 2 + h[2] ** 2, h[0] ** 2 + h[2] ** 2, h[0] ** 2 + h[1] ** 2])
-    return new_mass, g1, i_old_axes - new_mass * h_perp
-
-
 # --------------------------------------------------------------------------------------------
 # Natural periods of a hull
 # --------------------------------------------------------------------------------------------
@@ -544,8 +467,9 @@ def natural_period_estimates(hull: Any) -> dict[str, Any]:
       by root finding), as the book reads the sectional coefficient C at the frequency of
       motion (Examples 4.1, 4.12); from seakeep_model.sections when available, otherwise
       Lewis's high-frequency coefficient (with a RuntimeWarning).
-    roll: a = I_xx (1 + 0.20) (the book's empirical virtual roll inertia, "about 20 %" added;
-      i.e. virtual gyradius k' = k_xx sqrt(1.2)), c = hydrostatics.c44.
+    roll: a = M k'^2 with the virtual roll gyradius k' = k_xx sqrt(1 + 0.20) (the book's
+      empirical "about 20 %" added roll inertia; hull.mass.virtual_roll_gyradius),
+      c = hydrostatics.c44.
     Heave-pitch coupling (c35, a35) is ignored: these are 1-DOF periods.
     A mode without positive restoring has period inf.
     """
@@ -554,7 +478,7 @@ def natural_period_estimates(hull: Any) -> dict[str, Any]:
     added, method = _sectional_added_mass_function(hull)
     lever2 = (x - float(hull.cog[0])) ** 2
     mass = float(hull.mass)
-    i_xx, i_yy = float(hull.inertia[0, 0]), float(hull.inertia[1, 1])
+    i_yy = float(hull.inertia[1, 1])
 
     def heave_added(w: float) -> float:
         return integrate_stations(x, added(w))
@@ -564,7 +488,7 @@ def natural_period_estimates(hull: Any) -> dict[str, Any]:
 
     w3 = _solve_natural_frequency(mass, heave_added, float(hs.c33))
     w5 = _solve_natural_frequency(i_yy, pitch_added, float(hs.c55))
-    a44 = i_xx * (1.0 + ROLL_ADDED_INERTIA_FRACTION)
+    a44 = mass * virtual_roll_gyradius(float(hull.gyradius[0]), ROLL_ADDED_INERTIA_FRACTION) ** 2
     w4 = math.sqrt(hs.c44 / a44) if hs.c44 > 0.0 else 0.0
 
     def period(w: float) -> float:
@@ -576,7 +500,7 @@ def natural_period_estimates(hull: Any) -> dict[str, Any]:
         "period_roll": period(w4),
         "added_mass_heave": heave_added(w3) if w3 > 0.0 else math.nan,
         "added_inertia_pitch": pitch_added(w5) if w5 > 0.0 else math.nan,
-        "added_inertia_roll": i_xx * ROLL_ADDED_INERTIA_FRACTION,
+        "added_inertia_roll": a44 - mass * float(hull.gyradius[0]) ** 2,
         "added_mass_method": method,
     }
 
