@@ -177,3 +177,17 @@ def encounter_spectrum(omega_e: ArrayLike, spectrum: Callable[[ArrayLike], np.nd
         with np.errstate(divide="ignore"):
             out[i] = float(np.sum(np.asarray(spectrum(roots)) / jac))
     return out.reshape(np.shape(omega_e))
+
+
+def encounter_spectral_moments(omega: ArrayLike, s: ArrayLike, speed: float, heading_deg: float,
+                               orders: tuple[int, ...] = (0, 1, 2, 4), depth: float = math.inf,
+                               g: float = G) -> dict[int, float]:
+    """Moments of the encounter spectrum, m_n,e = integral |w_e(w)|^n S(w) dw, computed in the
+    WAVE-frequency domain (Simpson on the increasing grid `omega` with samples `s`): exact
+    change of variables, so the following-sea fold needs no special care."""
+    from seakeep_model.waves.statistics import spectral_moments
+
+    w = np.asarray(omega, dtype=float)
+    we = np.abs(encounter_frequency(w, speed, heading_deg, depth, g))
+    s = np.asarray(s, dtype=float)
+    return {n: spectral_moments(w, we**n * s, orders=(0,))[0] for n in orders}
