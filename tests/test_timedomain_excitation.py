@@ -80,3 +80,14 @@ def test_mismatched_components_are_a_clear_error(table):
     with pytest.raises(SeakeepError, match="components"):
         excitation_force(table, (np.ones(2), np.ones(3), np.ones(2), np.ones(2), np.ones(2)),
                          np.zeros(1), 0.0)
+
+
+def test_full_circle_table_is_wrapped_not_mirrored():
+    # a table over 0..360 deg whose values are not port-starboard symmetric
+    heading = np.arange(0.0, 361.0, 90.0)
+    rao = np.zeros((1, 5, 2, 6), dtype=complex)
+    rao[0, :, :, 1] = np.array([0.0, 1.0, 2.0, 3.0, 0.0])[:, None]
+    tab = ExcitationTable(np.array([0.5, 1.0]), heading, np.array([0.0]), rao)
+    # -45 deg = 315 deg: midway between 270 (3) and 360 (0) -> 1.5, no sign flip
+    assert tab.interpolate([0.7], [-45.0], 0.0)[0, 1] == pytest.approx(1.5)
+    assert tab.interpolate([0.7], [405.0], 0.0)[0, 1] == pytest.approx(0.5)

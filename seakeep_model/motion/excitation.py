@@ -21,9 +21,11 @@ Interpolation of X (the C runtime must do exactly this):
   * omega: linear between grid points; below the first grid frequency the first value is held
     (long waves: the force tends to its quasi-static value); above the last grid frequency the
     force is zero (short waves: forces decay; holding the end value would add spurious energy).
-  * heading: mu is wrapped to (-180, 180]; if the table starts at >= 0 deg (a half circle
-    0..180) a negative mu uses port-starboard symmetry X(-mu) = diag(1,-1,1,-1,1,-1) X(mu).
-    Then linear between grid headings, the end values held outside the table.
+  * heading: if the table spans a full circle (last - first >= 360 deg, e.g. 0..360) mu is
+    wrapped into [first, first + 360) and interpolated directly. Otherwise mu is wrapped to
+    (-180, 180]; if the table starts at >= 0 deg (a half circle 0..180) a negative mu uses
+    the port-starboard symmetry X(-mu) = diag(1,-1,1,-1,1,-1) X(mu). Then linear between
+    grid headings, the end values held outside the table.
   * speed: linear between grid speeds, the end values held outside the table.
 The weights multiply the complex values (real and imaginary parts interpolated linearly).
 """
@@ -66,12 +68,16 @@ class ExcitationTable:
         mu = np.atleast_1d(np.asarray(heading_deg, dtype=float))
         if w.shape != mu.shape:
             raise SeakeepError("excitation: omega and heading_deg must have the same shape")
-        mu = 180.0 - np.mod(180.0 - mu, 360.0)  # wrap to (-180, 180]
         sign = np.ones((len(mu), 6))
-        if self.heading_deg[0] >= 0.0:
-            neg = mu < 0.0
-            sign[neg] = SYMMETRY_SIGN
-            mu = np.abs(mu)
+        h0 = self.heading_deg[0]
+        if self.heading_deg[-1] - h0 >= 360.0 - 1e-9:  # full circle: wrap into the table
+            mu = h0 + np.mod(mu - h0, 360.0)
+        else:
+            mu = 180.0 - np.mod(180.0 - mu, 360.0)  # wrap to (-180, 180]
+            if h0 >= 0.0:
+                neg = mu < 0.0
+                sign[neg] = SYMMETRY_SIGN
+                mu = np.abs(mu)
         iw0, iw1, fw = _bracket(self.omega, w)
         ih0, ih1, fh = _bracket(self.heading_deg, mu)
         is0, is1, fs = _bracket(self.speed, np.array([float(speed)]))

@@ -150,6 +150,30 @@ class ModelOptions:
     fit_max_order: int = DEFAULT_MAX_ORDER
     fit_threshold: float = DEFAULT_THRESHOLD
 
+    @classmethod
+    def from_hull(cls, hull, **overrides) -> ModelOptions:
+        """Options from a loaded Hull: its [fins], [rudder] and [points] tables.
+
+        Fin lever = distance of the starboard fin's centre of pressure from the x axis,
+        hypot(y, z) (the lift acts normal to a radial fin). Rudder x, z from its position.
+        Keyword overrides replace any field (e.g. speed=, spring_period_s=).
+        """
+        fins = rudder = None
+        if getattr(hull, "fins", None) is not None:
+            f = hull.fins
+            fins = FinOptions(area=float(f.area), lift_slope=float(f.lift_slope),
+                              lever=float(np.hypot(f.position[1], f.position[2])),
+                              max_angle=float(f.max_angle))
+        if getattr(hull, "rudder", None) is not None:
+            r = hull.rudder
+            rudder = RudderOptions(area=float(r.area), lift_slope=float(r.lift_slope),
+                                   x=float(r.position[0]), z=float(r.position[2]),
+                                   max_angle=float(r.max_angle))
+        points = {k: tuple(float(c) for c in v) for k, v in getattr(hull, "points", {}).items()}
+        values = {"fins": fins, "rudder": rudder, "points": points}
+        values.update(overrides)
+        return cls(**values)
+
 
 @dataclass(frozen=True)
 class SymbolicModel:
