@@ -139,14 +139,17 @@ def parse_hull(data: dict[str, Any], source: str = "<hull>",
                moulded_depth=moulded, kind=kind, sections=sections, mass=1.0,
                cog=np.zeros(3), inertia=np.eye(3), source=source)
     try:
-        volume = tmp.hydrostatics.volume
+        with np.errstate(all="ignore"):
+            volume = tmp.hydrostatics.volume
     except ValueError as exc:
         geo.fail(f"[geometry]: {exc}")
+    if not math.isfinite(volume):
+        geo.fail("[geometry]: the dimensions are too large to integrate (volume overflows)")
     mass_t = Table(data["mass"], "mass", source)
     mass, cog, inertia = _mass(mass_t, rho * volume)
     mass_t.finish()
 
-    return Hull(
+    hull = Hull(
         name=name, rho=rho, g=g, depth=depth, length=length, beam=beam, draft=draft,
         moulded_depth=moulded, kind=kind, sections=sections, mass=mass, cog=cog,
         inertia=inertia,
@@ -158,6 +161,13 @@ def parse_hull(data: dict[str, Any], source: str = "<hull>",
         frequencies=_frequencies(data, source),
         source=source,
     )
+    with np.errstate(all="ignore"):
+        values = hull.hydrostatics.as_dict()
+    bad = [k for k, v in values.items() if not math.isfinite(v)]
+    if bad:
+        mass_t.fail(f"[mass]/[geometry]: the values overflow the hydrostatics ({', '.join(bad)} "
+                    f"not finite)")
+    return hull
 
 
 # -- geometry ---------------------------------------------------------------------------------

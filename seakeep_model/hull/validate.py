@@ -66,6 +66,10 @@ class Table:
         self.has(key)
         if key not in self.data:
             if default is REQUIRED:
+                unknown = [k for k in self.data if k not in self.known]
+                typo = difflib.get_close_matches(key, unknown, n=1, cutoff=0.6)
+                if typo:  # report the likely typo rather than the missing key
+                    self.fail(f'[{self.name}] {typo[0]}: unknown key (did you mean "{key}"?)')
                 self.fail(f"{self.where(key)}: missing (required)")
             return default
         return self.data[key]
