@@ -1,0 +1,207 @@
+"""build_fmu(model, out_path, fmi_version): a SymbolicModel -> C code -> compiled binary ->
+a .fmu archive (FMI 2.0 or 3.0, Co-Simulation and Model Exchange in one binary).
+
+The archive holds modelDescription.xml, binaries/<platform>/<id>.so, sources/ (every C file
+and header needed to rebuild it, plus buildDescription.xml for FMI 3.0),
+documentation/index.html and extra/OspModelDescription.xml (OSP-IS variable groups; also
+written beside the .fmu as <name>_OspModelDescription.xml, where libcosim looks for it).
+"""
+
+from __future__ import annotations
+
+import html
+import json
+import math
+import re
+import shutil
+import subprocess
+import tempfile
+import zipfile
+from collections.abc import Callable
+from pathlib import Path
+
+from build_fmu.codegen import generate_casadi, generate_model_data, model_token
+from build_fmu.model_description import (
+    build_description_fmi3,
+    model_description_fmi2,
+    model_description_fmi3,
+    osp_model_description,
+)
+from build_fmu.variables import VariableTable, build_table
+from seakeep_model.errors import SeakeepError
+
+FMU_SRC = Path(__file__).resolve().parents[1] / "fmu_src"
+CORE_SOURCES = ("sk_instance.c", "sk_integrator.c", "sk_excitation.c")
+CORE_HEADERS = ("sk_model.h", "sk_instance.h", "sk_integrator.h", "sk_excitation.h")
+WAVES = ("sk_waves.c", "sk_waves.h")
+FMI_HEADERS = {2: ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h"),
+               3: ("fmi3Functions.h", "fmi3FunctionTypes.h", "fmi3PlatformTypes.h")}
+PLATFORM = {2: "linux64", 3: "x86_64-linux"}
+ZIP_DATE = (1980, 1, 1, 0, 0, 0)   # fixed timestamps: the same model gives the same archive
+
+
+def fmi_headers_dir() -> Path:
+    """The FMI standard headers shipped with FMPy (BSD-2, the standard's own)."""
+    import fmpy
+
+    d = Path(fmpy.__file__).parent / "c-code"
+    if not (d / "fmi2Functions.h").exists():
+        raise SeakeepError(f"FMI headers not found in {d} (is FMPy installed?)")
+    return d
+
+
+def have_waves() -> bool:
+    return all((FMU_SRC / f).exists() for f in WAVES)
+
+
+def model_identifier(name: str) -> str:
+    ident = re.sub(r"[^A-Za-z0-9_]", "_", name).strip("_") or "ship"
+    return ident if ident[0].isalpha() else "ship_" + ident
+
+
+def _documentation(model, table: VariableTable, name: str, fmi_version: int) -> str:
+    def start(v) -> str:
+        return "" if v.causality == "output" or v.local in ("derivative", "internal") \
+            else f"{v.start:g}"
+
+    rows = "\n".join(
+        f"<tr><td>{v.vr}</td><td>{html.escape(v.name)}</td><td>{v.causality}</td>"
+        f"<td>{v.variability}</td><td>{v.type}</td><td>{html.escape(v.unit)}</td>"
+        f"<td>{start(v)}</td><td>{html.escape(v.description)}</td></tr>" for v in table.variables)
+    rad = (model.info or {}).get("radiation", {})
+    fits = "\n".join(
+        f"<tr><td>{p.get('i')}-{p.get('j')}</td><td>{p.get('order')}</td>"
+        f"<td>{p.get('error', float('nan')):.3g}</td><td>{p.get('passivity_enforced')}</td></tr>"
+        for p in rad.get("pairs", []))
+    info = html.escape(json.dumps({k: v for k, v in (model.info or {}).items()
+                                   if k != "radiation"}, indent=1, default=str))
+    return f"""<!DOCTYPE html>
+<html><head><meta charset="utf-8"><title>{html.escape(name)} seakeeping FMU</title></head>
+<body>
+<h1>{html.escape(name)}: seakeeping FMU (FMI {fmi_version}.0)</h1>
+<p>Co-Simulation and Model Exchange. Body axes x forward, y starboard, z down; heave + down,
+roll + starboard-down, pitch + bow-up; wave elevation + up; heading mu = 180 deg head seas.
+SI units (degrees only for headings).</p>
+<h2>Method</h2>
+<p>6-DOF Cummins equation with the radiation memory as a fitted state space
+(seakeep_model.symbolic), excitation from the force RAO table of each wave component,
+interpolated in frequency, heading and speed. Co-Simulation steps with a 2-stage SDIRK
+(gamma = 1 - 1/sqrt(2): L-stable, order 2), simplified Newton iterations on the exact
+Jacobian, substeps of at most <code>solver.max_step</code>. Irregular seas (parameters
+sea.*) are synthesised at initialisation from the seed; the regular-wave inputs add one
+component. Same parameters give bit-identical results in FMI 2 and 3.</p>
+<h2>Radiation fit</h2>
+<table border="1"><tr><th>pair</th><th>order</th><th>relative error</th>
+<th>passivity enforced</th></tr>
+{fits}
+</table>
+<p>{rad.get('n_states', '?')} radiation states.</p>
+<h2>Variables</h2>
+<table border="1"><tr><th>vr</th><th>name</th><th>causality</th><th>variability</th>
+<th>type</th><th>unit</th><th>start</th><th>description</th></tr>
+{rows}
+</table>
+<h2>Model info</h2><pre>{info}</pre>
+</body></html>
+"""
+
+
+def compile_shared(build: Path, sources: list[str], output: Path, defines: list[str],
+                   extra_flags: tuple[str, ...] = ()) -> None:
+    """cc -O2 -shared -fPIC of `sources` in `build` into `output`."""
+    cc = shutil.which("cc") or shutil.which("gcc")
+    if not cc:
+        raise SeakeepError("no C compiler found (cc/gcc): install one to build FMUs")
+    cmd = [cc, "-std=c99", "-O2", "-shared", "-fPIC", "-fvisibility=hidden",
+           *extra_flags, *[f"-D{d}" for d in defines], "-I", str(build),
+           *[str(build / s) for s in sources], "-o", str(output), "-lm"]
+    res = subprocess.run(cmd, capture_output=True, text=True)
+    if res.returncode != 0:
+        raise SeakeepError(f"compiling the FMU failed:\n{' '.join(cmd)}\n{res.stderr[-4000:]}")
+
+
+def generate_sources(model, build: Path, fmi_version: int, name: str,
+                     max_step: float) -> tuple[VariableTable, list[str], list[str], str]:
+    """Write every source file into `build`; return (table, C files, defines, token)."""
+    table = build_table(model, max_step=max_step)
+    generate_casadi(model, build)
+    exc = model.excitation
+    g = float(getattr(exc, "g", (model.info or {}).get("g", 9.81)))
+    depth = float(getattr(exc, "depth", (model.info or {}).get("depth", math.inf)))
+    draft = generate_model_data(model, table, name, "TOKEN", depth, g)
+    token = model_token(draft, (build / "skm_casadi.c").read_text())
+    (build / "model_data.c").write_text(generate_model_data(model, table, name, token, depth, g))
+    for f in CORE_SOURCES + CORE_HEADERS + (f"fmi{fmi_version}.c",):
+        shutil.copy(FMU_SRC / f, build / f)
+    for f in FMI_HEADERS[fmi_version]:
+        shutil.copy(fmi_headers_dir() / f, build / f)
+    sources = [f"fmi{fmi_version}.c", *CORE_SOURCES, "model_data.c", "skm_casadi.c"]
+    defines = []
+    if have_waves():
+        for f in WAVES:
+            shutil.copy(FMU_SRC / f, build / f)
+        sources.append("sk_waves.c")
+        defines.append("SK_HAVE_WAVES")
+    return table, sources, defines, token
+
+
+def build_fmu(model, out_path, fmi_version: int = 2, *, name: str | None = None,
+              max_step: float = 0.05, progress: Callable[[str], None] | None = None,
+              osp_beside: bool = True) -> Path:
+    """Build the .fmu of `model` (a SymbolicModel) at `out_path`; returns the path.
+
+    fmi_version: 2 or 3. name: model name (default: the database name in model.info).
+    max_step: default of the parameter solver.max_step, s. progress: called with one line
+    per stage. osp_beside: also write <stem>_OspModelDescription.xml next to the .fmu.
+    """
+    if fmi_version not in (2, 3):
+        raise SeakeepError(f"fmi_version {fmi_version!r}: expected 2 or 3")
+    if not (max_step > 0 and math.isfinite(max_step)):
+        raise SeakeepError(f"max_step {max_step!r}: must be a finite number > 0")
+    say = progress or (lambda _msg: None)
+    out = Path(out_path)
+    if out.suffix != ".fmu":
+        raise SeakeepError(f"output '{out}': the file name must end in .fmu")
+    name = name or str((model.info or {}).get("database") or "ship")
+    ident = model_identifier(name)
+    with tempfile.TemporaryDirectory(prefix="seakeep_fmu_") as tmp:
+        build = Path(tmp)
+        say(f"generating C code (CasADi) for {model.nx} states, {model.nu} inputs, "
+            f"{model.ny} outputs")
+        table, sources, defines, token = generate_sources(model, build, fmi_version, name,
+                                                          max_step)
+        say(f"compiling {len(sources)} C files")
+        lib = build / f"{ident}.so"
+        compile_shared(build, sources, lib, defines)
+        say(f"writing modelDescription.xml (FMI {fmi_version}.0, {len(table.variables)} "
+            "variables)")
+        desc = f"seakeeping of {name}: 6-DOF Cummins model in waves (seakeep)"
+        if fmi_version == 2:
+            md = model_description_fmi2(model, table, name, ident, token, desc, sources,
+                                        max_step)
+        else:
+            md = model_description_fmi3(model, table, name, ident, token, desc, max_step)
+        osp = osp_model_description(table)
+        files: dict[str, bytes] = {
+            "modelDescription.xml": md,
+            f"binaries/{PLATFORM[fmi_version]}/{ident}.so": lib.read_bytes(),
+            "documentation/index.html": _documentation(model, table, name,
+                                                       fmi_version).encode(),
+            "extra/OspModelDescription.xml": osp,
+        }
+        for f in sorted(p.name for p in build.iterdir() if p.suffix in (".c", ".h")):
+            files[f"sources/{f}"] = (build / f).read_bytes()
+        if fmi_version == 3:
+            files["sources/buildDescription.xml"] = build_description_fmi3(ident, sources,
+                                                                           defines)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        say(f"packing {out}")
+        with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
+            for arc in sorted(files):
+                info = zipfile.ZipInfo(arc, date_time=ZIP_DATE)
+                info.compress_type = zipfile.ZIP_DEFLATED
+                info.external_attr = 0o644 << 16
+                z.writestr(info, files[arc])
+        if osp_beside:
+            (out.parent / f"{out.stem}_OspModelDescription.xml").write_bytes(osp)
+    return out

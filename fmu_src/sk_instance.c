@@ -1,0 +1,628 @@
+/* sk_instance.c -- the FMI-version-independent instance (see sk_instance.h). */
+#include "sk_instance.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#ifdef SK_HAVE_WAVES
+#include "sk_waves.h"
+#endif
+
+#define SK_STATE_MAGIC 0x534b5331u   /* "SKS1" */
+#define SK_MAX_COMPONENTS 100000
+
+/* offsets of the value-array slices */
+#define OFF_X(m) 0
+#define OFF_DX(m) ((m)->nx)
+#define OFF_U(m) (2 * (m)->nx)
+#define OFF_P(m) (2 * (m)->nx + (m)->nu)
+#define OFF_Y(m) (2 * (m)->nx + (m)->nu + (m)->np)
+
+static const char *TYPE_NAME[3] = {"Real", "Integer", "Boolean"};
+
+void sk_log(sk_instance *s, int status, const char *category, const char *fmt, ...)
+{
+    char msg[1024];
+    va_list ap;
+    if (!s || !s->log) return;
+    if (!s->logging_on && status == SK_OK) return;   /* errors and warnings always go out */
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    s->log(s->log_env, status, category, msg);
+}
+
+static const char *category_of(int status)
+{
+    return status >= SK_ERROR ? "logStatusError"
+         : status == SK_DISCARD ? "logStatusDiscard"
+         : status == SK_WARNING ? "logStatusWarning" : "logAll";
+}
+
+int sk_fail(sk_instance *s, int status)
+{
+    if (status >= SK_ERROR) s->state = SK_S_ERROR;
+    return status;
+}
+
+static int error(sk_instance *s, const char *fmt, ...)
+{
+    char msg[1024];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    if (s->log) s->log(s->log_env, SK_ERROR, category_of(SK_ERROR), msg);
+    return sk_fail(s, SK_ERROR);
+}
+
+static const char *state_name(int state)
+{
+    switch (state) {
+    case SK_S_INSTANTIATED: return "Instantiated";
+    case SK_S_INIT: return "InitializationMode";
+    case SK_S_STEP: return "StepMode";
+    case SK_S_EVENT: return "EventMode";
+    case SK_S_CONT: return "ContinuousTimeMode";
+    case SK_S_TERMINATED: return "Terminated";
+    default: return "Error";
+    }
+}
+
+int sk_allowed(sk_instance *s, const char *fn, int mask)
+{
+    if (!s) return SK_ERROR;
+    if (s->state & mask) return SK_OK;
+    if (s->state == SK_S_ERROR) {   /* stay in the error state, say why nothing happens */
+        sk_log(s, SK_ERROR, "logStatusError", "%s: not allowed, the instance is in the Error state",
+               fn);
+        return SK_ERROR;
+    }
+    return error(s, "%s: called out of order (instance is in state %s)", fn, state_name(s->state));
+}
+
+static void set_starts(sk_instance *s)
+{
+    const sk_model *m = s->m;
+    memcpy(s->v, s->start_v, (size_t)m->nvalues * sizeof(double));
+    s->time = 0.0;
+    s->travel_ref = 0.0;
+    s->travel_t = 0.0;
+    s->dirty = 1;
+    s->sea.cache_valid = 0;
+    s->sea.reg_valid = 0;
+}
+
+static void free_components(sk_sea *sea)
+{
+    free(sea->amp); free(sea->omega); free(sea->heading_deg); free(sea->phase); free(sea->k);
+    free(sea->xre); free(sea->xim);
+    memset(sea, 0, sizeof *sea);
+}
+
+static int alloc_components(sk_sea *sea, int n)
+{
+    size_t nn = (size_t)(n > 0 ? n : 1);
+    free_components(sea);
+    sea->amp = calloc(nn, sizeof(double));
+    sea->omega = calloc(nn, sizeof(double));
+    sea->heading_deg = calloc(nn, sizeof(double));
+    sea->phase = calloc(nn, sizeof(double));
+    sea->k = calloc(nn, sizeof(double));
+    sea->xre = calloc(6 * nn, sizeof(double));
+    sea->xim = calloc(6 * nn, sizeof(double));
+    if (!sea->amp || !sea->omega || !sea->heading_deg || !sea->phase || !sea->k || !sea->xre
+        || !sea->xim) {
+        free_components(sea);
+        return -1;
+    }
+    sea->n = n;
+    return 0;
+}
+
+static void grow(long long *have, long long want) { if (want > *have) *have = want; }
+
+sk_instance *sk_new(const sk_model *m, const char *name, int is_cs, sk_log_fn log, void *env,
+                    int logging_on)
+{
+    sk_instance *s = calloc(1, sizeof *s);
+    long long na = 0, nr = 0, ni = 0, nw = 0, a, r, i, w;
+    const sk_function *fns[3];
+    int k;
+    size_t nx = (size_t)(m->nx > 0 ? m->nx : 1);
+    if (!s) return NULL;
+    s->m = m;
+    s->is_cs = is_cs;
+    s->log = log;
+    s->log_env = env;
+    s->logging_on = logging_on;
+    s->state = SK_S_INSTANTIATED;
+    s->name = malloc(strlen(name ? name : "") + 1);
+    s->v = calloc((size_t)m->nvalues, sizeof(double));
+    s->start_v = calloc((size_t)m->nvalues, sizeof(double));
+    s->jac_buf = calloc(nx * nx, sizeof(double));
+    s->xdot_buf = calloc(nx, sizeof(double));
+    fns[0] = &m->ode; fns[1] = &m->jac_x; fns[2] = &m->out;
+    for (k = 0; k < 3; k++) {
+        a = r = i = w = 0;
+        fns[k]->work(&a, &r, &i, &w);
+        grow(&na, a); grow(&nr, r); grow(&ni, i); grow(&nw, w);
+    }
+    s->arg = calloc((size_t)(na > 0 ? na : 1), sizeof(double *));
+    s->res = calloc((size_t)(nr > 0 ? nr : 1), sizeof(double *));
+    s->iw = calloc((size_t)(ni > 0 ? ni : 1), sizeof(long long));
+    s->w = calloc((size_t)(nw > 0 ? nw : 1), sizeof(double));
+    if (!s->name || !s->v || !s->start_v || !s->jac_buf || !s->xdot_buf || !s->arg || !s->res
+        || !s->iw || !s->w || sk_sdirk_init(&s->sdirk, m->nx)) {
+        sk_free(s);
+        return NULL;
+    }
+    strcpy(s->name, name ? name : "");
+    for (k = 0; k < m->nvars; k++) s->start_v[m->vars[k].offset] = m->vars[k].start;
+    set_starts(s);
+    return s;
+}
+
+void sk_free(sk_instance *s)
+{
+    if (!s) return;
+    free(s->name); free(s->v); free(s->start_v); free(s->jac_buf); free(s->xdot_buf);
+    free((void *)s->arg); free(s->res); free(s->iw); free(s->w);
+    sk_sdirk_free(&s->sdirk);
+    free_components(&s->sea);
+    free(s);
+}
+
+int sk_reset(sk_instance *s)
+{
+    free_components(&s->sea);
+    set_starts(s);
+    s->state = SK_S_INSTANTIATED;
+    return SK_OK;
+}
+
+const sk_var *sk_find(const sk_model *m, unsigned int vr)
+{
+    int lo = 0, hi = m->nvars - 1;
+    while (lo <= hi) {
+        int mid = (lo + hi) / 2;
+        if (m->vars[mid].vr == vr) return &m->vars[mid];
+        if (m->vars[mid].vr < vr) lo = mid + 1; else hi = mid - 1;
+    }
+    return NULL;
+}
+
+static double role(const sk_instance *s, int r, double dflt)
+{
+    return s->m->role[r] >= 0 ? s->v[s->m->role[r]] : dflt;
+}
+
+static double travel_at(const sk_instance *s, double t)
+{
+    return s->travel_ref + role(s, SK_ROLE_SHIP_SPEED, 0.0) * (t - s->travel_t);
+}
+
+/* ---- the model functions ------------------------------------------------------------ */
+
+static int call(sk_instance *s, const sk_function *f, const double *x, double *out)
+{
+    const sk_model *m = s->m;
+    s->arg[0] = x;
+    s->arg[1] = s->v + OFF_U(m);
+    s->arg[2] = s->v + OFF_P(m);
+    s->res[0] = out;
+    return f->eval(s->arg, s->res, s->iw, s->w, 0);
+}
+
+static int all_finite(const double *a, int n)
+{
+    int i;
+    for (i = 0; i < n; i++) if (!isfinite(a[i])) return 0;
+    return 1;
+}
+
+/* internals, derivatives and outputs at the current (time, x, u, p) */
+static int update(sk_instance *s)
+{
+    const sk_model *m = s->m;
+    if (!s->dirty) return SK_OK;
+    sk_sea_fill(m, &s->sea, s->time, travel_at(s, s->time), s->v);
+    if (call(s, &m->ode, s->v + OFF_X(m), s->v + OFF_DX(m)) || call(s, &m->out, s->v, s->v + OFF_Y(m)))
+        return error(s, "model evaluation failed at t = %g s", s->time);
+    if (!all_finite(s->v + OFF_DX(m), m->nx) || !all_finite(s->v + OFF_Y(m), m->ny))
+        return error(s, "model evaluation gave NaN or Inf at t = %g s", s->time);
+    s->dirty = 0;
+    return SK_OK;
+}
+
+static int rhs_cb(void *ctx, double t, const double *x, double *f)
+{
+    sk_instance *s = ctx;
+    sk_sea_fill(s->m, &s->sea, t, travel_at(s, t), s->v);
+    return call(s, &s->m->ode, x, f);
+}
+
+static int jac_cb(void *ctx, double t, const double *x, double *J)
+{
+    sk_instance *s = ctx;
+    const sk_model *m = s->m;
+    const long long *sp = m->jac_x.sparsity_out(0);
+    int n = m->nx, c, k;
+    sk_sea_fill(m, &s->sea, t, travel_at(s, t), s->v);
+    if (call(s, &m->jac_x, x, s->jac_buf)) return 1;
+    memset(J, 0, (size_t)n * (size_t)n * sizeof(double));
+    if (sp[2] == 1 && sp[0] * sp[1] > 1) {          /* CasADi's dense flag */
+        for (c = 0; c < n; c++)
+            for (k = 0; k < n; k++) J[k * n + c] = s->jac_buf[c * n + k];
+    } else {                                          /* compressed column storage */
+        const long long *colind = sp + 2, *row = sp + 3 + sp[1];
+        for (c = 0; c < n; c++)
+            for (k = (int)colind[c]; k < (int)colind[c + 1]; k++)
+                J[row[k] * n + c] = s->jac_buf[k];
+    }
+    return 0;
+}
+
+/* ---- get / set ------------------------------------------------------------------------ */
+
+int sk_get(sk_instance *s, const char *fn, unsigned int vr, int type, double *value)
+{
+    const sk_var *var = sk_find(s->m, vr);
+    int st;
+    if (!var) return error(s, "%s: unknown value reference %u", fn, vr);
+    if (var->type != type)
+        return error(s, "%s: variable '%s' (value reference %u) is %s, not %s", fn, var->name,
+                     vr, TYPE_NAME[var->type], TYPE_NAME[type]);
+    if (s->state != SK_S_INSTANTIATED && s->state != SK_S_ERROR) {
+        st = update(s);
+        if (st != SK_OK) return st;
+    }
+    *value = s->v[var->offset];
+    return SK_OK;
+}
+
+/* checks for the runtime's own variables beyond their min/max */
+static int check_role(sk_instance *s, const char *fn, const sk_var *var, double value)
+{
+    const sk_model *m = s->m;
+    if (var->offset == m->role[SK_ROLE_SEA_TP] && !(value > 0.0))
+        return error(s, "%s: variable '%s': peak period %g s must be > 0", fn, var->name, value);
+    if (var->offset == m->role[SK_ROLE_MAX_STEP] && !(value > 0.0))
+        return error(s, "%s: variable '%s': %g s must be > 0", fn, var->name, value);
+    return SK_OK;
+}
+
+int sk_set(sk_instance *s, const char *fn, unsigned int vr, int type, double value)
+{
+    const sk_model *m = s->m;
+    const sk_var *var = sk_find(m, vr);
+    int ok_states;
+    if (!var) return error(s, "%s: unknown value reference %u", fn, vr);
+    if (var->type != type)
+        return error(s, "%s: variable '%s' (value reference %u) is %s, not %s", fn, var->name,
+                     vr, TYPE_NAME[var->type], TYPE_NAME[type]);
+    if (var->causality == SK_C_INPUT)
+        ok_states = SK_S_INSTANTIATED | SK_S_INIT | SK_S_STEP | SK_S_EVENT | SK_S_CONT;
+    else if (var->causality == SK_C_PARAMETER && var->variability == SK_V_TUNABLE)
+        ok_states = SK_S_INSTANTIATED | SK_S_INIT | SK_S_STEP | SK_S_EVENT;
+    else if (var->causality == SK_C_PARAMETER || var->local == SK_L_STATE)
+        ok_states = SK_S_INSTANTIATED | SK_S_INIT;
+    else
+        return error(s, "%s: variable '%s' (value reference %u) is computed by the FMU and "
+                     "cannot be set", fn, var->name, vr);
+    if (!(s->state & ok_states)) {
+        if (s->state == SK_S_ERROR) return sk_allowed(s, fn, 0);
+        return error(s, "%s: variable '%s' cannot be set in state %s (%s)", fn, var->name,
+                     state_name(s->state),
+                     var->causality == SK_C_PARAMETER ? "a fixed parameter" : "a start value");
+    }
+    if (!isfinite(value))
+        return error(s, "%s: variable '%s': value %g is not finite", fn, var->name, value);
+    if (value < var->min)
+        return error(s, "%s: variable '%s': value %g is below its minimum %g", fn, var->name,
+                     value, var->min);
+    if (value > var->max)
+        return error(s, "%s: variable '%s': value %g is above its maximum %g", fn, var->name,
+                     value, var->max);
+    if (check_role(s, fn, var, value) != SK_OK) return SK_ERROR;
+    if (var->offset == m->role[SK_ROLE_SHIP_SPEED] && value != s->v[var->offset]) {
+        s->travel_ref = travel_at(s, s->time);   /* speed changes: rebase the travel */
+        s->travel_t = s->time;
+    }
+    s->v[var->offset] = value;
+    s->dirty = 1;
+    return SK_OK;
+}
+
+/* ---- initialization ------------------------------------------------------------------- */
+
+int sk_enter_init(sk_instance *s, double start_time)
+{
+    s->time = start_time;
+    s->travel_ref = 0.0;
+    s->travel_t = start_time;
+    s->state = SK_S_INIT;
+    s->dirty = 1;
+    return SK_OK;
+}
+
+static int synthesize_sea(sk_instance *s)
+{
+    const sk_model *m = s->m;
+    double spectrum = role(s, SK_ROLE_SEA_SPECTRUM, 0.0);
+    double hs = role(s, SK_ROLE_SEA_HS, 0.0);
+    int n = (int)role(s, SK_ROLE_SEA_COMPONENTS, 0.0);
+#ifdef SK_HAVE_WAVES
+    int rc;
+#endif
+    free_components(&s->sea);
+    if (spectrum == 0.0 || hs == 0.0) return SK_OK;
+    if (n < 1 || n > SK_MAX_COMPONENTS)
+        return error(s, "fmiExitInitializationMode: variable 'sea.components': %d, expected 1 to %d",
+                     n, SK_MAX_COMPONENTS);
+#ifdef SK_HAVE_WAVES
+    if (alloc_components(&s->sea, n))
+        return error(s, "fmiExitInitializationMode: out of memory for %d wave components", n);
+    rc = sk_waves_synthesize((int)spectrum, hs, role(s, SK_ROLE_SEA_TP, 10.0),
+                             role(s, SK_ROLE_SEA_GAMMA, 3.3),
+                             role(s, SK_ROLE_SEA_DIRECTION, 180.0),
+                             role(s, SK_ROLE_SEA_SPREADING, 0.0), n,
+                             (uint64_t)(int64_t)role(s, SK_ROLE_SEA_SEED, 1.0),
+                             10800.0, m->depth, m->g,
+                             s->sea.amp, s->sea.omega, s->sea.heading_deg, s->sea.phase,
+                             s->sea.k);
+    if (rc != SK_WAVES_OK) {
+        free_components(&s->sea);
+        return error(s, "fmiExitInitializationMode: irregular sea (sea.spectrum = %g): %s",
+                     spectrum, sk_waves_error_message(rc));
+    }
+    return SK_OK;
+#else
+    (void)m;
+    (void)alloc_components;
+    return error(s, "fmiExitInitializationMode: variable 'sea.spectrum' = %g: irregular seas "
+                 "are not in this build (fmu_src/sk_waves.c missing); use 0 and the regular "
+                 "wave inputs", spectrum);
+#endif
+}
+
+int sk_exit_init(sk_instance *s)
+{
+    int st = synthesize_sea(s);
+    if (st != SK_OK) return st;
+    s->dirty = 1;
+    st = update(s);
+    if (st != SK_OK) return st;
+    s->state = s->is_cs ? SK_S_STEP : SK_S_EVENT;
+    return SK_OK;
+}
+
+/* ---- Model Exchange ------------------------------------------------------------------- */
+
+int sk_set_time(sk_instance *s, double t)
+{
+    if (!isfinite(t)) return error(s, "fmiSetTime: time %g is not finite", t);
+    s->time = t;
+    s->dirty = 1;
+    return SK_OK;
+}
+
+static const char *name_at(const sk_model *m, int offset)
+{
+    int k;
+    for (k = 0; k < m->nvars; k++) if (m->vars[k].offset == offset) return m->vars[k].name;
+    return "?";
+}
+
+int sk_set_states(sk_instance *s, const double *x, size_t nx)
+{
+    size_t i;
+    if (nx != (size_t)s->m->nx)
+        return error(s, "fmiSetContinuousStates: nx = %lu, the model has %d states",
+                     (unsigned long)nx, s->m->nx);
+    for (i = 0; i < nx; i++)
+        if (!isfinite(x[i]))
+            return error(s, "fmiSetContinuousStates: state '%s' is not finite (%g)",
+                         name_at(s->m, (int)i), x[i]);
+    memcpy(s->v + OFF_X(s->m), x, nx * sizeof(double));
+    s->dirty = 1;
+    return SK_OK;
+}
+
+int sk_get_states(sk_instance *s, double *x, size_t nx)
+{
+    if (nx != (size_t)s->m->nx)
+        return error(s, "fmiGetContinuousStates: nx = %lu, the model has %d states",
+                     (unsigned long)nx, s->m->nx);
+    memcpy(x, s->v + OFF_X(s->m), nx * sizeof(double));
+    return SK_OK;
+}
+
+int sk_get_derivatives(sk_instance *s, double *dx, size_t nx)
+{
+    int st;
+    if (nx != (size_t)s->m->nx)
+        return error(s, "fmiGetDerivatives: nx = %lu, the model has %d states",
+                     (unsigned long)nx, s->m->nx);
+    st = update(s);
+    if (st != SK_OK) return st;
+    memcpy(dx, s->v + OFF_DX(s->m), nx * sizeof(double));
+    return SK_OK;
+}
+
+/* ---- Co-Simulation -------------------------------------------------------------------- */
+
+int sk_do_step(sk_instance *s, double t, double h)
+{
+    const sk_model *m = s->m;
+    double max_step = role(s, SK_ROLE_MAX_STEP, 0.01), sub, tt;
+    double *x0 = s->xdot_buf;   /* scratch: the state at the start, restored on failure */
+    long n, i;
+    int rc;
+    if (!isfinite(h) || !(h > 0.0))
+        return error(s, "fmiDoStep: communicationStepSize %g s must be > 0", h);
+    if (!isfinite(t) || fabs(t - s->time) > 1e-9 * (1.0 + fabs(s->time)))
+        return error(s, "fmiDoStep: currentCommunicationPoint %.17g s is not the FMU's time "
+                     "%.17g s", t, s->time);
+    n = (long)ceil(h / max_step * (1.0 - 1e-12));
+    if (n < 1) n = 1;
+    if (n > 100000000L)
+        return error(s, "fmiDoStep: step %g s needs %ld substeps of 'solver.max_step' %g s", h, n,
+                     max_step);
+    sub = h / (double)n;
+    memcpy(x0, s->v + OFF_X(m), (size_t)m->nx * sizeof(double));
+    tt = s->time;
+    for (i = 0; i < n; i++) {
+        double ti = tt + (double)i * sub;
+        rc = sk_sdirk_step(&s->sdirk, rhs_cb, jac_cb, s, ti, sub, s->v + OFF_X(m));
+        if (rc) {
+            memcpy(s->v + OFF_X(m), x0, (size_t)m->nx * sizeof(double));
+            s->dirty = 1;
+            sk_log(s, SK_DISCARD, "logStatusDiscard",
+                   "fmiDoStep: %s at t = %g s (substep %g s); step discarded, state unchanged",
+                   rc == 1 ? "Newton iterations did not converge"
+                   : rc == 3 ? "singular Newton matrix" : "model evaluation failed", ti, sub);
+            return SK_DISCARD;
+        }
+    }
+    s->time = tt + h;
+    s->dirty = 1;
+    return update(s);
+}
+
+/* ---- state save / restore ------------------------------------------------------------- */
+
+typedef struct {
+    unsigned int magic;
+    int state, nvalues, ncomp;
+    double time, travel_ref, travel_t;
+} sk_state_header;
+
+static size_t state_bytes(int nvalues, int ncomp)
+{
+    return sizeof(sk_state_header) + ((size_t)nvalues + 5 * (size_t)ncomp) * sizeof(double);
+}
+
+size_t sk_state_size(const sk_instance *s) { return state_bytes(s->m->nvalues, s->sea.n); }
+
+static void save_into(const sk_instance *s, char *buf)
+{
+    sk_state_header h;
+    double *d = (double *)(void *)(buf + sizeof h);
+    int n = s->sea.n;
+    memset(&h, 0, sizeof h);
+    h.magic = SK_STATE_MAGIC;
+    h.state = s->state;
+    h.nvalues = s->m->nvalues;
+    h.ncomp = n;
+    h.time = s->time;
+    h.travel_ref = s->travel_ref;
+    h.travel_t = s->travel_t;
+    memcpy(buf, &h, sizeof h);
+    memcpy(d, s->v, (size_t)h.nvalues * sizeof(double));
+    d += h.nvalues;
+    if (n > 0) {
+        memcpy(d, s->sea.amp, (size_t)n * sizeof(double)); d += n;
+        memcpy(d, s->sea.omega, (size_t)n * sizeof(double)); d += n;
+        memcpy(d, s->sea.heading_deg, (size_t)n * sizeof(double)); d += n;
+        memcpy(d, s->sea.phase, (size_t)n * sizeof(double)); d += n;
+        memcpy(d, s->sea.k, (size_t)n * sizeof(double));
+    }
+}
+
+/* a snapshot: its byte size, then the serialized bytes */
+void *sk_state_new(sk_instance *s)
+{
+    size_t size = sk_state_size(s);
+    char *block = malloc(sizeof(size_t) + size);
+    if (!block) { error(s, "fmiGetFMUstate: out of memory"); return NULL; }
+    memcpy(block, &size, sizeof size);
+    save_into(s, block + sizeof(size_t));
+    return block;
+}
+
+int sk_state_copy_into(sk_instance *s, void *snapshot)
+{
+    size_t have;
+    memcpy(&have, snapshot, sizeof have);
+    if (have != sk_state_size(s)) return error(s, "fmiGetFMUstate: state of another size");
+    save_into(s, (char *)snapshot + sizeof(size_t));
+    return SK_OK;
+}
+
+static int restore_bytes(sk_instance *s, const char *buf, size_t size, const char *fn)
+{
+    sk_state_header h;
+    const double *d;
+    int n;
+    if (size < sizeof h) return error(s, "%s: state of %lu bytes is too short", fn,
+                                      (unsigned long)size);
+    memcpy(&h, buf, sizeof h);
+    if (h.magic != SK_STATE_MAGIC || h.nvalues != s->m->nvalues || h.ncomp < 0
+        || h.ncomp > SK_MAX_COMPONENTS || size != state_bytes(h.nvalues, h.ncomp))
+        return error(s, "%s: the state does not belong to this model", fn);
+    n = h.ncomp;
+    d = (const double *)(const void *)(buf + sizeof h);
+    if (n != s->sea.n) {
+        if (n == 0) free_components(&s->sea);
+        else if (alloc_components(&s->sea, n)) return error(s, "%s: out of memory", fn);
+    }
+    memcpy(s->v, d, (size_t)h.nvalues * sizeof(double));
+    d += h.nvalues;
+    if (n > 0) {
+        memcpy(s->sea.amp, d, (size_t)n * sizeof(double)); d += n;
+        memcpy(s->sea.omega, d, (size_t)n * sizeof(double)); d += n;
+        memcpy(s->sea.heading_deg, d, (size_t)n * sizeof(double)); d += n;
+        memcpy(s->sea.phase, d, (size_t)n * sizeof(double)); d += n;
+        memcpy(s->sea.k, d, (size_t)n * sizeof(double));
+    }
+    s->time = h.time;   /* the FMI mode stays what it is */
+    s->travel_ref = h.travel_ref;
+    s->travel_t = h.travel_t;
+    s->sea.cache_valid = 0;
+    s->sea.reg_valid = 0;
+    s->dirty = 1;
+    return SK_OK;
+}
+
+int sk_state_restore(sk_instance *s, const void *snapshot)
+{
+    size_t size;
+    memcpy(&size, snapshot, sizeof size);
+    return restore_bytes(s, (const char *)snapshot + sizeof(size_t), size, "fmiSetFMUstate");
+}
+
+void sk_state_free(void *snapshot) { free(snapshot); }
+
+int sk_state_serialize(sk_instance *s, const void *snapshot, char *buf, size_t size)
+{
+    size_t have;
+    memcpy(&have, snapshot, sizeof have);
+    if (size != have)
+        return error(s, "fmiSerializeFMUstate: buffer of %lu bytes, the state has %lu",
+                     (unsigned long)size, (unsigned long)have);
+    memcpy(buf, (const char *)snapshot + sizeof(size_t), size);
+    return SK_OK;
+}
+
+void *sk_state_deserialize(sk_instance *s, const char *buf, size_t size)
+{
+    char *block;
+    sk_state_header h;
+    if (size < sizeof h) { error(s, "fmiDeSerializeFMUstate: %lu bytes is too short",
+                                 (unsigned long)size); return NULL; }
+    memcpy(&h, buf, sizeof h);
+    if (h.magic != SK_STATE_MAGIC || h.nvalues != s->m->nvalues || h.ncomp < 0
+        || h.ncomp > SK_MAX_COMPONENTS || size != state_bytes(h.nvalues, h.ncomp)) {
+        error(s, "fmiDeSerializeFMUstate: the bytes are not a state of this model");
+        return NULL;
+    }
+    block = malloc(sizeof(size_t) + size);
+    if (!block) { error(s, "fmiDeSerializeFMUstate: out of memory"); return NULL; }
+    memcpy(block, &size, sizeof size);
+    memcpy(block + sizeof(size_t), buf, size);
+    return block;
+}

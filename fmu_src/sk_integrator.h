@@ -1,0 +1,34 @@
+/* sk_integrator.h -- the FMU's internal integrator: 2-stage SDIRK, gamma = 1 - 1/sqrt(2)
+ * (L-stable, stiffly accurate, order 2), simplified Newton iterations on the Jacobian of the
+ * right-hand side, dense LU with partial pivoting.  No allocation after sk_sdirk_init. */
+#ifndef SK_INTEGRATOR_H
+#define SK_INTEGRATOR_H
+
+/* f = xdot(t, x); return 0 on success */
+typedef int (*sk_rhs_fn)(void *ctx, double t, const double *x, double *f);
+/* J = d xdot / d x at (t, x), row-major n x n; return 0 on success */
+typedef int (*sk_jac_fn)(void *ctx, double t, const double *x, double *J);
+
+typedef struct {
+    int n;
+    double *J, *M, *k1, *k2, *Y, *r, *z;
+    int *piv;
+    int newton_max;       /* iterations per Jacobian (default 8) */
+    double rtol;          /* Newton convergence, relative to |Y| + nominal (default 1e-10) */
+    long n_steps, n_rhs, n_jac, n_lu;  /* statistics */
+} sk_sdirk;
+
+int sk_sdirk_init(sk_sdirk *s, int n);   /* 0 on success, -1 if out of memory */
+void sk_sdirk_free(sk_sdirk *s);
+
+/* One step t -> t + h of x (in place). Returns 0 on success, 1 if Newton did not converge
+ * (x unchanged), 2 if the rhs/jacobian failed, 3 if the Newton matrix is singular. */
+int sk_sdirk_step(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, double t, double h,
+                  double *x);
+
+/* LU with partial pivoting of the row-major n x n matrix A, in place; -1 if singular. */
+int sk_lu_factor(int n, double *A, int *piv);
+/* Solve LU x = b in place (b -> x) with the factors from sk_lu_factor. */
+void sk_lu_solve(int n, const double *LU, const int *piv, double *b);
+
+#endif

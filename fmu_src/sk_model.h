@@ -1,0 +1,72 @@
+/* sk_model.h -- what the generated model data (model_data.c, written by build_fmu) gives the
+ * hand-written runtime: dimensions, the variable table, the CasADi functions and the
+ * excitation tables.  Everything here is const data; the runtime keeps no global state.
+ *
+ * Storage: an instance holds one array of doubles `v` laid out as
+ *     [ x (nx) | xdot (nx) | u (nu) | p (np) | y (ny) | r (nr) ]
+ * where x are the states, u the CasADi inputs (FMU inputs and internal inputs filled by the
+ * wave runtime), p the CasADi parameters, y the outputs and r the runtime-only variables
+ * (sea state, solver settings, wave inputs the CasADi model does not use).  Every FMU
+ * variable is one slot `offset` of `v`; Integer and Boolean variables are stored as doubles
+ * (exact for |n| < 2^53).
+ */
+#ifndef SK_MODEL_H
+#define SK_MODEL_H
+
+/* causality */
+enum { SK_C_PARAMETER = 0, SK_C_INPUT = 1, SK_C_OUTPUT = 2, SK_C_LOCAL = 3 };
+/* variability */
+enum { SK_V_CONTINUOUS = 0, SK_V_FIXED = 1, SK_V_TUNABLE = 2 };
+/* type */
+enum { SK_T_REAL = 0, SK_T_INTEGER = 1, SK_T_BOOLEAN = 2 };
+/* what a local variable is */
+enum { SK_L_NONE = 0, SK_L_STATE = 1, SK_L_DERIVATIVE = 2, SK_L_INTERNAL = 3 };
+
+typedef struct {
+    unsigned int vr;       /* value reference (table sorted by it) */
+    const char *name;      /* structured name, e.g. "motion.heave" */
+    int causality, variability, type, local;
+    int offset;            /* slot in the instance's value array */
+    double start, min, max; /* min/max: -HUGE_VAL / HUGE_VAL when unbounded */
+} sk_var;
+
+/* Roles the runtime reads or writes; each is an offset in `v` or -1 when absent. */
+enum {
+    SK_ROLE_WAVE_AMPLITUDE = 0, SK_ROLE_WAVE_OMEGA, SK_ROLE_WAVE_HEADING, SK_ROLE_SHIP_SPEED,
+    SK_ROLE_SEA_SPECTRUM, SK_ROLE_SEA_HS, SK_ROLE_SEA_TP, SK_ROLE_SEA_GAMMA,
+    SK_ROLE_SEA_DIRECTION, SK_ROLE_SEA_SPREADING, SK_ROLE_SEA_COMPONENTS, SK_ROLE_SEA_SEED,
+    SK_ROLE_SEA_DURATION, SK_ROLE_MAX_STEP, SK_ROLE_WAVE_ELEVATION,
+    SK_ROLE_COUNT
+};
+
+/* A CasADi-generated function (casadi_int = long long, casadi_real = double). */
+typedef struct {
+    int (*eval)(const double **arg, double **res, long long *iw, double *w, int mem);
+    int (*work)(long long *sz_arg, long long *sz_res, long long *sz_iw, long long *sz_w);
+    const long long *(*sparsity_out)(long long i);
+} sk_function;
+
+typedef struct {
+    const char *model_name;
+    const char *token;           /* FMI2 guid / FMI3 instantiationToken */
+    int nx, nu, np, ny, nr, nvalues;
+    int nvars;
+    const sk_var *vars;
+    int role[SK_ROLE_COUNT];
+    int excitation_offset[6];    /* excitation.force.x/y/z, moment.k/m/n in v, or -1 */
+    int npoints;                 /* named points with an internal wave.elevation.<point> */
+    const int *point_offset;     /* (npoints,) slot of wave.elevation.<point> */
+    const double *point_xy;      /* (npoints, 2) x, y of the point, m */
+    /* excitation table: complex force per unit wave amplitude, index ((s*nh + h)*nw + w)*6 + j */
+    int nw, nh, ns;
+    const double *omega;         /* (nw,) rad/s */
+    const double *heading_deg;   /* (nh,) deg */
+    const double *speed;         /* (ns,) m/s */
+    const double *exc_re, *exc_im;
+    double g, depth;             /* m/s^2; water depth m (HUGE_VAL = deep) */
+    sk_function ode, jac_x, out;
+} sk_model;
+
+extern const sk_model SK_MODEL;  /* defined in the generated model_data.c (const) */
+
+#endif
