@@ -60,13 +60,13 @@ def froude_krylov_sections(ship: StripShip, k: np.ndarray, sin_mu: np.ndarray,
     shape = (len(ship.x),) + k.shape
     out = {n: np.zeros(shape, dtype=complex) for n in ("fx", "fy", "fz", "mx", "my_x")}
     rg = ship.rho * ship.g
+    kmax = float(np.max(k)) if k.size else 0.0
     for i, (y, z) in enumerate(ship.contours):
         if len(y) < 2:
             continue
         if y[0] > 0:  # flat bottom: close the contour to the centre line
             y, z = np.concatenate(([0.0], y)), np.concatenate(([z[0]], z))
-        ym, zm = 0.5 * (y[1:] + y[:-1]), 0.5 * (z[1:] + z[:-1])
-        dy, dz = np.diff(y), np.diff(z)
+        ym, zm, dy, dz = _contour_nodes(y, z, kmax)
         kk, ks = k[..., None], (k * s)[..., None]
         decay = np.exp(-kk * zm)
         cos_, sin_ = np.cos(ks * ym), np.sin(ks * ym)
@@ -80,6 +80,26 @@ def froude_krylov_sections(ship: StripShip, k: np.ndarray, sin_mu: np.ndarray,
         out["fx"][i] = 1j * k * c * rg * area_p
         out["my_x"][i] = 1j * k * c * rg * area_pz
     return out
+
+
+_GAUSS_T = 0.5 + 0.5 * np.array([-np.sqrt(0.6), 0.0, np.sqrt(0.6)])
+_GAUSS_W = np.array([5.0, 8.0, 5.0]) / 18.0
+
+
+def _contour_nodes(y: np.ndarray, z: np.ndarray, kmax: float) -> tuple[np.ndarray, ...]:
+    """Quadrature nodes along a polyline: each segment cut into pieces of k*length <= 0.3,
+    3-point Gauss-Legendre on each. Returns (y, z, dy-weight, dz-weight) at the nodes."""
+    ys, zs, dys, dzs = [], [], [], []
+    for j in range(len(y) - 1):
+        seg = np.hypot(y[j + 1] - y[j], z[j + 1] - z[j])
+        m = int(np.ceil(kmax * seg / 0.3)) + 1
+        t0 = np.arange(m)[:, None] / m + _GAUSS_T[None, :] / m           # (m, 3) in (0, 1)
+        w = np.broadcast_to(_GAUSS_W[None, :] / m, t0.shape)
+        ys.append((y[j] + t0 * (y[j + 1] - y[j])).ravel())
+        zs.append((z[j] + t0 * (z[j + 1] - z[j])).ravel())
+        dys.append((w * (y[j + 1] - y[j])).ravel())
+        dzs.append((w * (z[j + 1] - z[j])).ravel())
+    return (np.concatenate(ys), np.concatenate(zs), np.concatenate(dys), np.concatenate(dzs))
 
 
 def _safe(we: np.ndarray, floor: float) -> np.ndarray:
