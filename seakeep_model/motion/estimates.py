@@ -40,12 +40,16 @@ from typing import Any
 
 import numpy as np
 from scipy.integrate import simpson
+from scipy.interpolate import PchipInterpolator
 from scipy.optimize import brentq
 
 from seakeep_model.errors import SeakeepError
 from seakeep_model.hull.mass import virtual_roll_gyradius
 
 ArrayLike = float | np.ndarray
+
+#: Natural frequencies are sought down to this fraction of the dry frequency sqrt(c/m).
+_LOWEST_FRACTION = 0.15
 
 #: Added roll inertia as a fraction of the dry roll inertia when nothing better is known
 #: (book Sec. 4.5: "about 20 %", used in Examples 4.20-4.27).
@@ -414,17 +418,26 @@ def roll_period(virtual_gyradius: float, gm: float, g: float) -> float:
 # --------------------------------------------------------------------------------------------
 
 
-def _sectional_added_mass_function(hull: Any) -> tuple[Any, str]:
-    """a33(omega) per section (kg/m) and the name of the method used."""
+def _sectional_added_mass_function(hull: Any, omega_lo: float, omega_hi: float
+                                   ) -> tuple[Any, str]:
+    """a33(omega) per section (kg/m) on [omega_lo, omega_hi] and the name of the method.
+
+    The sections module is called once on a log-spaced grid of 40 frequencies (its cost is
+    mostly per call) and interpolated monotonically (PCHIP) in between; outside the grid the
+    end values are held.
+    """
     sections = tuple(hull.sections)
     try:
         from seakeep_model.sections import compute_sections
     except ImportError:
         compute_sections = None
     if compute_sections is not None:
+        grid = np.geomspace(omega_lo, omega_hi, 40)
+        coef = compute_sections(sections, grid, rho=hull.rho, g=hull.g)
+        table = PchipInterpolator(grid, np.asarray(coef.a33, dtype=float), axis=1)
+
         def a33(omega: float) -> np.ndarray:
-            coef = compute_sections(sections, np.array([omega]), rho=hull.rho, g=hull.g)
-            return np.asarray(coef.a33, dtype=float)[:, 0]
+            return table(float(np.clip(omega, grid[0], grid[-1])))
 
         return a33, "sections.compute_sections (2-D heave added mass at the natural frequency)"
     warnings.warn(
@@ -452,9 +465,11 @@ def _solve_natural_frequency(dry: float, added: Any, c: float) -> float:
     hi = w_dry
     if residual(hi) <= 0.0:  # no added mass at all
         return hi
-    lo = 0.05 * w_dry
-    while residual(lo) > 0.0 and lo > 1e-6 * w_dry:
-        lo *= 0.2
+    lo = _LOWEST_FRACTION * w_dry
+    if residual(lo) > 0.0:
+        raise SeakeepError(
+            f"natural period: added mass above {1 / _LOWEST_FRACTION**2 - 1:.0f} times the "
+            "dry mass or inertia; the hull's sections or mass look wrong")
     return float(brentq(residual, lo, hi, xtol=1e-10 * w_dry, rtol=1e-10))
 
 
@@ -475,10 +490,12 @@ def natural_period_estimates(hull: Any) -> dict[str, Any]:
     """
     hs = hull.hydrostatics
     x = np.asarray(hull.stations, dtype=float)
-    added, method = _sectional_added_mass_function(hull)
     lever2 = (x - float(hull.cog[0])) ** 2
     mass = float(hull.mass)
     i_yy = float(hull.inertia[1, 1])
+    dry = [math.sqrt(c / m) for c, m in ((hs.c33, mass), (hs.c55, i_yy)) if c > 0.0]
+    w_lo, w_hi = (_LOWEST_FRACTION * min(dry), max(dry)) if dry else (0.1, 1.0)
+    added, method = _sectional_added_mass_function(hull, w_lo, w_hi)
 
     def heave_added(w: float) -> float:
         return integrate_stations(x, added(w))
