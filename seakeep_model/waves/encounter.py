@@ -69,19 +69,88 @@ def encounter_derivative(omega: ArrayLike, speed: float, heading_deg: float,
         return 1.0 - _u_cos(speed, heading_deg) / group_velocity(k, depth, g)
 
 
+class _FiniteDepth:
+    """Scalar w(k), c_g(k) and w_e(k) in finite depth (explicit in k: no inner solve)."""
+
+    def __init__(self, ucos: float, depth: float, g: float) -> None:
+        self.ucos, self.h, self.g = ucos, depth, g
+
+    def omega(self, k: float) -> float:
+        return math.sqrt(self.g * k * math.tanh(k * self.h))
+
+    def we(self, k: float) -> float:
+        return self.omega(k) - k * self.ucos
+
+    def cg(self, k: float) -> float:
+        x = 2.0 * k * self.h
+        ratio = 0.5 * (1.0 + (x / math.sinh(x) if 1e-8 < x < 700.0 else (1.0 if x <= 1e-8
+                                                                            else 0.0)))
+        return ratio * self.omega(k) / k
+
+    def solve(self, fn: Callable[[float], float], lo: float, hi: float) -> float:
+        return optimize.brentq(fn, lo, hi, xtol=1e-15, rtol=1e-15, maxiter=500)
+
+    def k_star(self) -> float | None:
+        """k of the fold, c_g(k*) = U cos mu; None if there is none."""
+        if self.ucos <= 0.0 or self.ucos >= math.sqrt(self.g * self.h):
+            return None  # head/beam seas, or c_g <= sqrt(g h) <= U cos mu everywhere
+        hi = self.g / self.ucos**2
+        while self.cg(hi) > self.ucos:
+            hi *= 2.0
+        return self.solve(lambda k: self.cg(k) - self.ucos, 1e-12 * hi, hi)
+
+    def above(self, target: float, lo: float) -> float:
+        """A k > lo with w_e(k) below `target` (w_e decreasing there)."""
+        hi = max(2.0 * lo, 1e-6)
+        while self.we(hi) > target:
+            hi *= 2.0
+        return hi
+
+    def roots(self, we: float, k_star: float | None) -> list[float]:
+        """Wave frequencies with |w_e| = we (see the module docstring)."""
+        fe = self.we
+        if self.ucos < 0.0:  # w_e increases monotonically from 0
+            hi = 1e-6
+            while fe(hi) < we:
+                hi *= 2.0
+            return [self.omega(self.solve(lambda k: fe(k) - we, 0.0, hi))]
+        start = 0.0 if k_star is None else k_star
+        ks = [self.solve(lambda k: fe(k) + we, start, self.above(-we, start))]
+        if k_star is not None and we < fe(k_star):
+            ks.append(self.solve(lambda k: fe(k) - we, 0.0, k_star))
+            ks.append(self.solve(lambda k: fe(k) - we, k_star, self.above(we, k_star)))
+        return [self.omega(k) for k in ks]
+
+
 def _critical_omega(ucos: float, depth: float, g: float) -> float | None:
     """w* with c_g(w*) = U cos mu (the fold), or None when there is none (w_e monotone)."""
     if ucos <= 0.0:
         return None
     if math.isinf(depth):
         return g / (2.0 * ucos)
-    if ucos >= math.sqrt(g * depth):  # c_g <= sqrt(g h) everywhere: w_e decreases from 0
-        return None
-    cg = lambda w: float(group_velocity(wave_number(w, depth, g), depth, g)) - ucos  # noqa: E731
-    hi = 2.0 * g / ucos
-    while cg(hi) > 0.0:
-        hi *= 2.0
-    return optimize.brentq(cg, 1e-12 * hi, hi, xtol=1e-15, rtol=1e-15, maxiter=500)
+    fd = _FiniteDepth(ucos, depth, g)
+    k_star = fd.k_star()
+    return None if k_star is None else fd.omega(k_star)
+
+
+def _deep_roots(we: float, ucos: float, g: float) -> list[float]:
+    """Closed-form roots in deep water, w_e = w - a w^2, a = U cos mu / g."""
+    a = ucos / g
+    if a < 0.0:  # head seas: w = 2 we / (1 + sqrt(1 + 4 |a| we)), no cancellation
+        return [2.0 * we / (1.0 + math.sqrt(1.0 - 4.0 * a * we))]
+    roots = [(1.0 + math.sqrt(1.0 + 4.0 * a * we)) / (2.0 * a)]  # w_e = -we
+    disc = 1.0 - 4.0 * a * we
+    if disc > 0.0:
+        root = math.sqrt(disc)
+        roots += [2.0 * we / (1.0 + root), (1.0 + root) / (2.0 * a)]
+    return roots
+
+
+def _check_we(omega_e: float) -> float:
+    we = float(omega_e)
+    if not (we > 0.0 and math.isfinite(we)):
+        raise SeakeepError(f"encounter frequency must be a finite value > 0 rad/s, got {omega_e}")
+    return we
 
 
 def wave_frequencies_for_encounter(omega_e: float, speed: float, heading_deg: float,
@@ -89,49 +158,23 @@ def wave_frequencies_for_encounter(omega_e: float, speed: float, heading_deg: fl
     """All wave frequencies w > 0 (rad/s, sorted) met at the encounter frequency |w_e|.
 
     One in head and beam seas (and at zero speed); in following seas up to three (see the
-    module docstring). `omega_e` (rad/s) must be > 0.
+    module docstring). `omega_e` (rad/s) must be > 0. Deep water in closed form; finite depth
+    by bracketed Brent iterations in k (w_e(k) is explicit), to ~1e-15.
     """
+    return _frequencies_for_encounter([_check_we(omega_e)], speed, heading_deg, depth, g)[0]
+
+
+def _frequencies_for_encounter(we_list: list[float], speed: float, heading_deg: float,
+                               depth: float, g: float) -> list[np.ndarray]:
     depth, g = check_depth(depth), check_g(g)
-    we = float(omega_e)
-    if not (we > 0.0 and math.isfinite(we)):
-        raise SeakeepError(f"encounter frequency must be a finite value > 0 rad/s, got {omega_e}")
     ucos = _u_cos(speed, heading_deg)
     if ucos == 0.0:
-        return np.array([we])
+        return [np.array([we]) for we in we_list]
     if math.isinf(depth):
-        a = ucos / g  # w_e = w - a w^2
-        if a < 0.0:  # head seas: w = 2 we / (1 + sqrt(1 + 4 |a| we)), no cancellation
-            return np.array([2.0 * we / (1.0 + math.sqrt(1.0 - 4.0 * a * we))])
-        roots = [(1.0 + math.sqrt(1.0 + 4.0 * a * we)) / (2.0 * a)]  # w_e = -we
-        disc = 1.0 - 4.0 * a * we
-        if disc > 0.0:
-            root = math.sqrt(disc)
-            roots += [2.0 * we / (1.0 + root), (1.0 + root) / (2.0 * a)]
-        return np.array(sorted(roots))
-    f = lambda w, target: float(w - wave_number(w, depth, g) * ucos) - target  # noqa: E731
-    solve = lambda lo, hi, target: optimize.brentq(  # noqa: E731
-        f, lo, hi, args=(target,), xtol=1e-14, rtol=1e-15, maxiter=500)
-    if ucos < 0.0:  # w_e increases monotonically from 0
-        hi = 2.0 * we
-        while f(hi, we) < 0.0:
-            hi *= 2.0
-        return np.array([solve(0.0, hi, we)])
-    w_star = _critical_omega(ucos, depth, g)
-    roots = []
-    start = 0.0 if w_star is None else w_star
-    hi = max(2.0 * start, we, 1e-3)
-    while f(hi, -we) > 0.0:
-        hi *= 2.0
-    roots.append(solve(start, hi, -we))
-    if w_star is not None:
-        we_max = f(w_star, 0.0)
-        if we < we_max:
-            roots.append(solve(0.0, w_star, we))
-            hi2 = w_star
-            while f(hi2, we) > 0.0:
-                hi2 *= 2.0
-            roots.append(solve(w_star, hi2, we))
-    return np.array(sorted(roots))
+        return [np.array(sorted(_deep_roots(we, ucos, g))) for we in we_list]
+    fd = _FiniteDepth(ucos, depth, g)
+    k_star = fd.k_star()
+    return [np.array(sorted(fd.roots(we, k_star))) for we in we_list]
 
 
 def max_encounter_frequency(speed: float, heading_deg: float, depth: float = math.inf,
@@ -167,16 +210,16 @@ def encounter_spectrum(omega_e: ArrayLike, spectrum: Callable[[ArrayLike], np.nd
     `spectrum` maps wave frequency (rad/s) to S(w). Infinite exactly at the fold w_e,max of
     following seas (integrable); 0 for w_e <= 0.
     """
-    we = np.atleast_1d(np.asarray(omega_e, dtype=float))
-    out = np.zeros_like(we)
-    for i, wei in enumerate(we):
-        if not wei > 0.0:
-            continue
-        roots = wave_frequencies_for_encounter(wei, speed, heading_deg, depth, g)
-        jac = np.abs(encounter_derivative(roots, speed, heading_deg, depth, g))
+    flat = np.atleast_1d(np.asarray(omega_e, dtype=float)).ravel()
+    res = np.zeros(flat.size)
+    positive = np.flatnonzero(flat > 0.0)
+    roots = _frequencies_for_encounter([float(flat[i]) for i in positive], speed, heading_deg,
+                                       depth, g)
+    for i, r in zip(positive, roots, strict=True):
+        jac = np.abs(encounter_derivative(r, speed, heading_deg, depth, g))
         with np.errstate(divide="ignore"):
-            out[i] = float(np.sum(np.asarray(spectrum(roots)) / jac))
-    return out.reshape(np.shape(omega_e))
+            res[i] = float(np.sum(np.asarray(spectrum(r)) / jac))
+    return res.reshape(np.shape(omega_e))
 
 
 def encounter_spectral_moments(omega: ArrayLike, s: ArrayLike, speed: float, heading_deg: float,
