@@ -8,6 +8,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from seakeep_model.errors import SeakeepError
 from seakeep_model.waves import (
@@ -266,3 +268,15 @@ def test_energy_density_and_example_5_3_total():
     # The book prints whole feet (1264.5 is printed 1265): allow 1 ft.
     assert 2 * math.pi / float(wave_number(0.4, g=G_FT)) == pytest.approx(1265, abs=1.0)
     assert 2 * math.pi / float(wave_number(1.0, g=G_FT)) == pytest.approx(202, abs=1.0)
+
+
+@settings(max_examples=200, deadline=None)
+@given(kh=st.floats(1e-6, 40.0), h=st.floats(0.5, 5000.0))
+def test_dispersion_inverts_exactly_for_any_depth(kh, h):
+    # w(k) then k(w) returns k to 1e-13 (Newton converges to machine precision).
+    k = kh / h
+    w = float(angular_frequency(k, h))
+    assert float(wave_number(w, h)) == pytest.approx(k, rel=1e-13)
+    # c_g/c lies between the deep (1/2) and shallow (1) limits.
+    ratio = float(group_velocity(k, h) / phase_velocity(k, h))
+    assert 0.5 - 1e-15 <= ratio <= 1.0 + 1e-15

@@ -8,6 +8,7 @@ from scipy import integrate
 
 from seakeep_model.errors import SeakeepError
 from seakeep_model.waves import (
+    band_spectral_density,
     bretschneider,
     cos2s,
     encounter_frequency,
@@ -276,3 +277,22 @@ def test_encounter_spectrum_head_sea_shifts_energy_up():
     we = np.linspace(0.2, 2.5, 400)
     se = encounter_spectrum(we, spec, 8.0, 180.0)
     assert we[np.argmax(se)] > 2 * np.pi / 10.0 * 1.2  # head-sea peak well above wp
+
+
+def test_section_5_4_band_density_and_example_5_3_wave_spectrum():
+    # Sec. 5.4 procedure (Fig. 5.14): amplitudes 0.866, 1.414, 1.118, 0.707 ft in the band
+    # 0.75-0.85 rad/s: S(0.8) = 2.25 / 0.1 = 22.5 ft^2 s (book; amplitudes printed to 3 dp).
+    assert band_spectral_density([0.866, 1.414, 1.118, 0.707], 0.1) == pytest.approx(22.5,
+                                                                                       abs=0.01)
+    # Example 5.3: wave spectrum ordinates (1/2) za^2 / 0.2 = 5.625, 15.625, 10.0, 2.5 ft^2 s.
+    ordinates = [band_spectral_density([za], 0.2) for za in (1.5, 2.5, 2.0, 1.0)]
+    np.testing.assert_allclose(ordinates, [5.625, 15.625, 10.0, 2.5])
+
+
+def test_fmu_spectrum_codes_name_the_same_spectra():
+    w = np.linspace(0.2, 2.0, 30)
+    for code, name in ((1, "jonswap"), (2, "pm"), (3, "ittc"), (4, "issc")):
+        np.testing.assert_array_equal(spectrum_function(code, 4.0, 10.0)(w),
+                                      spectrum_function(name, 4.0, 10.0)(w))
+    with pytest.raises(SeakeepError, match="sea.spectrum code"):
+        spectrum_function(0, 4.0, 10.0)

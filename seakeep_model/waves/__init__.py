@@ -52,6 +52,7 @@ from seakeep_model.waves.spectra import (
 from seakeep_model.waves.spreading import cos2s, cos2s_normalisation
 from seakeep_model.waves.statistics import (
     SeaStateStatistics,
+    band_spectral_density,
     bandwidth,
     mean_period,
     rayleigh_exceedance,
@@ -73,7 +74,8 @@ from seakeep_model.waves.synthesis import (
 
 __all__ = [
     "SPECTRUM_CODES", "RegularWave", "SeaStateStatistics", "SplitMix64", "WaveComponents",
-    "add_harmonics", "angular_frequency", "bandwidth", "bretschneider", "cos2s",
+    "add_harmonics", "angular_frequency", "band_spectral_density", "bandwidth", "bretschneider",
+    "cos2s",
     "cos2s_normalisation", "depth_regime", "elevation", "elevation_earth", "encounter_derivative",
     "encounter_frequency", "encounter_period", "encounter_spectral_moments",
     "encounter_spectrum", "energy_density",

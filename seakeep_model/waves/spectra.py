@@ -172,8 +172,15 @@ def jonswap(omega: ArrayLike, hs: float, tp: float, gamma: float = 3.3, sigma_a:
     return c * bretschneider(w, hs, tp) * gamma**r
 
 
-def canonical_spectrum_name(name: str) -> str:
-    """'jonswap', 'pm', 'ittc' or 'issc' for a name or alias; SeakeepError otherwise."""
+def canonical_spectrum_name(name: str | int) -> str:
+    """'jonswap', 'pm', 'ittc' or 'issc' for a name, an alias or an FMU `sea.spectrum` code
+    (1-4); SeakeepError otherwise."""
+    if isinstance(name, (int, np.integer)) and not isinstance(name, bool):
+        by_code = {code: key for key, code in SPECTRUM_CODES.items()}
+        if int(name) not in by_code:
+            raise SeakeepError(f"unknown sea.spectrum code {name}; known: 1 JONSWAP, 2 PM, "
+                               "3 ITTC, 4 ISSC")
+        return by_code[int(name)]
     key = str(name).strip().lower()
     key = SPECTRUM_ALIASES.get(key, key)
     if key not in SPECTRUM_CODES:
@@ -182,7 +189,8 @@ def canonical_spectrum_name(name: str) -> str:
     return key
 
 
-def spectrum(name: str, omega: ArrayLike, hs: float, tp: float, gamma: float = 3.3) -> np.ndarray:
+def spectrum(name: str | int, omega: ArrayLike, hs: float, tp: float,
+             gamma: float = 3.3) -> np.ndarray:
     """Evaluate a named spectrum ('jonswap', 'pm', 'ittc', 'issc') from Hs (m) and Tp (s).
 
     `gamma` is used by JONSWAP only. This is the dispatch the FMU's `sea.spectrum` code uses.
@@ -193,7 +201,7 @@ def spectrum(name: str, omega: ArrayLike, hs: float, tp: float, gamma: float = 3
     return bretschneider(omega, hs, tp)
 
 
-def spectrum_function(name: str, hs: float, tp: float,
+def spectrum_function(name: str | int, hs: float, tp: float,
                       gamma: float = 3.3) -> Callable[[ArrayLike], np.ndarray]:
     """The named spectrum as a function of omega only (validated once, here)."""
     key = canonical_spectrum_name(name)

@@ -40,6 +40,16 @@ def spectral_moments(omega: ArrayLike, s: ArrayLike, orders: tuple[int, ...] = (
     return {int(n): float(integrate.simpson(w**n * s, x=w)) for n in orders}
 
 
+def band_spectral_density(amplitudes: ArrayLike, band_width: float) -> float:
+    """Spectral density of a band from the amplitudes of the components in it,
+    S = (1/2) sum za^2 / dw (m^2 s/rad) (book eq. 5.7; the inverse of a_i = sqrt(2 S dw))."""
+    a = np.asarray(amplitudes, dtype=float)
+    band_width = float(band_width)
+    if not band_width > 0.0:
+        raise SeakeepError(f"band width must be > 0 rad/s, got {band_width}")
+    return float(0.5 * np.sum(a * a) / band_width)
+
+
 def significant_height(m0: float) -> float:
     """Hs = 4 sqrt(m0) (m) (book eq. 5.6)."""
     return 4.0 * math.sqrt(m0)
