@@ -22,7 +22,7 @@ def test_sea_json_contract_and_values(capsys):
             assert key in r["units"], key
     assert r["m0"] == pytest.approx(1.0, rel=1e-9)  # Hs^2/16; quadrature 1e-11
     assert r["hs"] == pytest.approx(4.0, rel=1e-9)
-    assert r["tp"] == pytest.approx(10.0, rel=1e-3)  # peak search grid
+    assert r["tp"] == pytest.approx(10.0, rel=1e-6)  # bounded Brent on the flat peak
     assert r["t1"] < r["tp"] and r["tz"] < r["t1"]  # always Tz < T1 < Tp for these spectra
     assert r["height_significant"] == pytest.approx(4.0 * 1.001, rel=1e-3)  # 4.004 sqrt(m0)
     assert r["gamma"] == 3.3

@@ -101,7 +101,7 @@ def test_jonswap_shape_peak_and_gamma():
         assert float(jonswap(wp, 4.0, 10.0, gamma)) == pytest.approx(
             c * gamma * float(bretschneider(wp, 4.0, 10.0)), rel=1e-14)
         st = sea_state_statistics("jonswap", 4.0, 10.0, gamma)
-        assert st.tp == pytest.approx(10.0, rel=1e-3)  # peak-search grid 1e-4 wp
+        assert st.tp == pytest.approx(10.0, rel=1e-6)  # bounded Brent to 1e-10 rad/s (flat top)
     # gamma = 1 is PM.
     w = np.linspace(0.2, 3, 50)
     np.testing.assert_allclose(jonswap(w, 4.0, 10.0, 1.0), bretschneider(w, 4.0, 10.0))

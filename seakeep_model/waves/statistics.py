@@ -18,7 +18,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy import integrate
+from scipy import integrate, optimize
 
 from seakeep_model.errors import SeakeepError
 from seakeep_model.waves import spectra as _spectra
@@ -134,9 +134,12 @@ def sea_state_statistics(spectrum: str, hs: float, tp: float, gamma: float = 3.3
     w4_hi = np.linspace(wp, wc, n_grid + 1)
     m4 = (spectral_moments(w4_lo, fn(w4_lo), orders=(4,))[4]
           + (spectral_moments(w4_hi, fn(w4_hi), orders=(4,))[4] if wc > wp else 0.0))
-    # Peak: the Bretschneider family and JONSWAP peak at wp exactly; search near it.
-    wfine = np.linspace(0.8 * wp, 1.25 * wp, 4501)
-    w_peak = float(wfine[np.argmax(fn(wfine))])
+    # Peak: found numerically (grid, then bounded Brent); these spectra peak at wp exactly.
+    wfine = np.linspace(0.8 * wp, 1.25 * wp, 451)
+    i = int(np.argmax(fn(wfine)))
+    lo, hi = wfine[max(i - 1, 0)], wfine[min(i + 1, wfine.size - 1)]
+    w_peak = float(optimize.minimize_scalar(lambda x: -float(fn(x)), bounds=(lo, hi),
+                                            method="bounded", options={"xatol": 1e-10}).x)
     return SeaStateStatistics(
         spectrum=name, m0=m[0], m1=m[1], m2=m[2], m4=m4, hs=significant_height(m[0]),
         tz=zero_crossing_period(m[0], m[2]), t1=mean_period(m[0], m[1]),

@@ -40,7 +40,7 @@ depth h (m, inf = deep), g (m/s^2).
    with x_e = travelled distance + x when the speed changes during a run.
 
 Why random frequencies within equal bins: on an equal grid the record repeats after 2 pi / dw
-(629 s for Tp = 10 s and n = 100), far shorter than a 3-hour run. With one uniform random
+(286 s for Tp = 10 s and n = 100), far shorter than a 3-hour run. With one uniform random
 frequency per bin the record has no period at all: at lag 2 pi / dw the autocorrelation
 sum of a_i^2/2 cos(2 pi u_i) averages zero, leaving only the ~1/sqrt(n) noise floor that any
 n-component sea has. Unlike equal-energy bins it needs no inverse of the cumulative spectrum
