@@ -204,6 +204,9 @@ def test_gz_box_wall_sided_exact(box):
     # beyond deck-edge immersion the wall-sided formula over-predicts
     r40 = math.radians(40.0)
     assert box.gz(40.0) < math.sin(r40) * (hs.gm_t + hs.bm_t * math.tan(r40) ** 2 / 2)
+    # on its side (90 deg) the box floats on its starboard half: B T / D = 6 m of its 12 m
+    # beam under water over the full depth z = -3..3 m, so z_B = 0 and GZ = -(z_B - z_G) = z_G
+    assert box.gz(90.0) == pytest.approx(box.cog[2], abs=1e-9)
 
 
 def test_gz_small_angle_and_symmetry(wigley):

@@ -362,7 +362,9 @@ def _roll_damping(data: dict, source: str) -> RollDamping | None:
     t = Table(data["roll_damping"], "roll_damping", source)
     a = t.number("extinction_a", None, nonnegative=True)
     b = t.number("extinction_b", None, nonnegative=True)
-    zeta = t.number("fraction_of_critical", None, nonnegative=True, at_most=1.0)
+    zeta = t.number("fraction_of_critical", None, nonnegative=True)
+    if zeta is not None and zeta >= 1.0:
+        t.fail(f"[roll_damping] fraction_of_critical: must be < 1 (critical damping), got {zeta:g}")
     bk_t = t.subtable("bilge_keels")
     t.finish()
     if (a is not None or b is not None) and zeta is not None:
