@@ -110,8 +110,8 @@ def test_book_model_heave_pitch_coefficients(book):
     xg = 0.48 * units.FT
     a55 = a[0, 4, 4] + 2 * xg * a[0, 2, 4] + xg**2 * a[0, 2, 2]
     b55 = b[0, 4, 4] + 2 * xg * b[0, 2, 4] + xg**2 * b[0, 2, 2]
-    assert a55 / (slug_ft * units.FT**2) == pytest.approx(1368.5, rel=0.05)
-    assert b55 / (lbs_ft * units.FT**2) == pytest.approx(2108.9, rel=0.08)
+    assert a55 / (slug_ft * units.FT**2) == pytest.approx(1368.5, rel=0.03)
+    assert b55 / (lbs_ft * units.FT**2) == pytest.approx(2108.9, rel=0.06)
 
 
 def test_database_packs_the_same_equations_as_the_rao_solver(wigley):

@@ -43,8 +43,12 @@ def _grid(values, name: str, positive: bool = False) -> np.ndarray:
 
 
 def solve_rao(model: StripModel, omega, heading_deg, speed=0.0,
-              wave_amplitude: float | None = None, max_iter: int = 50) -> xr.Dataset:
-    """RAO table over wave frequency omega (rad/s), heading mu (deg) and speed (m/s)."""
+              wave_amplitude=None, max_iter: int = 50) -> xr.Dataset:
+    """RAO table over wave frequency omega (rad/s), heading mu (deg) and speed (m/s).
+
+    wave_amplitude: None (linear damping only), or m, scalar or (W,) per wave frequency,
+    for the equivalent linearisation of the quadratic viscous roll damping.
+    """
     omega = _grid(omega, "omega (wave frequencies, rad/s)", positive=True)
     heading = _grid(heading_deg, "heading_deg")
     speed = _grid(speed, "speed (m/s)")
@@ -60,10 +64,11 @@ def solve_rao(model: StripModel, omega, heading_deg, speed=0.0,
     x = np.linalg.solve(base, f[..., None])[..., 0]
     visc = model.viscous
     if wave_amplitude is not None and visc is not None and visc.quadratic > 0:
-        if not (np.isfinite(wave_amplitude) and wave_amplitude > 0):
+        za = np.broadcast_to(np.asarray(wave_amplitude, dtype=float), omega.shape)
+        if not (np.all(np.isfinite(za)) and np.all(za > 0)):
             raise SeakeepError(f"wave_amplitude must be > 0 m, got {wave_amplitude}")
         for _ in range(max_iter):
-            phi_a = np.abs(x[..., 3]) * wave_amplitude
+            phi_a = np.abs(x[..., 3]) * za
             extra = visc.equivalent_linear(we, phi_a) - visc.linear
             z = base.copy()
             z[..., 3, 3] += 1j * we * extra
@@ -85,7 +90,8 @@ def solve_rao(model: StripModel, omega, heading_deg, speed=0.0,
         attrs={"ship": model.ship.name, "vertical_method": model.vertical,
                "lateral_method": model.lateral,
                "viscous_roll": model.viscous.source if model.viscous else "none",
-               "wave_amplitude": float(wave_amplitude) if wave_amplitude else 0.0,
+               "wave_amplitude": "none" if wave_amplitude is None else
+               str(np.round(np.asarray(wave_amplitude, dtype=float), 6).tolist()),
                "convention": "x(t) = Re{rao * za * exp(i we t)}; phase = lead over the wave "
                              "elevation at the origin; heave +down, roll +stbd-down, pitch "
                              "+bow-up, yaw +bow-to-stbd; mu = 180 head seas"},
