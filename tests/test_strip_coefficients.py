@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from strip_helpers import synthetic_ship, synthetic_table
 
 from seakeep_model.errors import SeakeepError
 from seakeep_model.hull import load_hull
@@ -16,7 +17,6 @@ from seakeep_model.strip.radiation import (
     tasai_to_dof,
 )
 from seakeep_model.strip.ship import StripShip, station_weights
-from strip_helpers import synthetic_ship, synthetic_table
 
 WE = np.array([0.3, 0.6, 0.9, 1.4])
 
