@@ -160,7 +160,7 @@ int sk_waves_synthesize(int spectrum, double hs, double tp, double gamma, double
         omega[i] = w_min + ((double)i + sk_waves_splitmix64_double(&state)) * dw;
         phase[i] = 2.0 * SK_WAVES_PI * sk_waves_splitmix64_double(&state);
         if (spreading > 0.0) {
-            for (;;) {  /* rejection from cos-2s; acceptance >= 0.0089 even at s = 1000 */
+            for (;;) {  /* rejection from cos-2s; acceptance ~1/sqrt(pi s), 0.018 at s = 1000 */
                 d = 180.0 * (2.0 * sk_waves_splitmix64_double(&state) - 1.0);
                 if (sk_waves_splitmix64_double(&state) < pow(cos(d * (SK_WAVES_PI / 360.0)), two_s))
                     break;
