@@ -24,7 +24,7 @@ def _stub_hull(c44=4.0e7):
         stations=x, mass=4.0e6, cog=np.array([1.0, 0.0, 0.0]),
         gyradius=np.array([4.0, 25.0, 25.0]),
         inertia=np.diag(4.0e6 * np.array([4.0, 25.0, 25.0]) ** 2),
-        hydrostatics=SimpleNamespace(c33=1.0e7, c55=6.0e9, c44=c44), rho=1025.0, g=9.81,
+        hydrostatics=SimpleNamespace(c33=1.0e7, c35=2.0e6, c55=6.0e9, c44=c44), rho=1025.0, g=9.81,
     )
 
 
@@ -46,7 +46,9 @@ def test_the_natural_frequency_solves_the_frequency_dependent_equation(monkeypat
     lever2 = integrate_stations(hull.stations, (hull.stations - 1.0) ** 2)
     assert lever2 == pytest.approx((51.0**3 + 49.0**3) / 3, rel=1e-12)
     added5 = a0 * (1 + 0.5 / w5) * lever2
-    assert w5**2 * (hull.inertia[1, 1] + added5) == pytest.approx(6.0e9, rel=1e-9)
+    # restoring about the CG: c55 + 2 x_g c35 + x_g^2 c33 (CG 1 m forward of the origin)
+    c55_cog = 6.0e9 + 2 * 1.0 * 2.0e6 + 1.0e7
+    assert w5**2 * (hull.inertia[1, 1] + added5) == pytest.approx(c55_cog, rel=1e-9)
     # roll: book's virtual inertia, 20 % added: T = 2 pi sqrt(1.2 M kxx^2 / c44)
     assert est["period_roll"] == pytest.approx(2 * np.pi * np.sqrt(1.2 * 4.0e6 * 16 / 4.0e7))
     assert set(natural_periods(hull)) == {"period_heave", "period_pitch", "period_roll"}

@@ -477,7 +477,9 @@ def natural_period_estimates(hull: Any) -> dict[str, Any]:
     """Uncoupled natural periods of a Hull with the quantities behind them (SI).
 
     heave: a = M + int a33(x, wn) dx, c = hydrostatics.c33;
-    pitch: a = I_yy + int a33(x, wn) (x - x_cog)^2 dx, c = hydrostatics.c55;
+    pitch, about the transverse axis through the cog (levers from the LCG, as Examples
+      4.12-4.14): a = I_yy + int a33(x, wn) (x - x_g)^2 dx,
+      c = c55 + 2 x_g c35 + x_g^2 c33 (hydrostatics' c55, c35 are about the origin);
       the sectional heave added mass a33 is taken at the mode's own natural frequency (solved
       by root finding), as the book reads the sectional coefficient C at the frequency of
       motion (Examples 4.1, 4.12); from seakeep_model.sections when available, otherwise
@@ -490,10 +492,12 @@ def natural_period_estimates(hull: Any) -> dict[str, Any]:
     """
     hs = hull.hydrostatics
     x = np.asarray(hull.stations, dtype=float)
-    lever2 = (x - float(hull.cog[0])) ** 2
+    lever2 = (x - float(hull.cog[0])) ** 2  # pitch about the transverse axis through the cog
     mass = float(hull.mass)
     i_yy = float(hull.inertia[1, 1])
-    dry = [math.sqrt(c / m) for c, m in ((hs.c33, mass), (hs.c55, i_yy)) if c > 0.0]
+    x_g = float(hull.cog[0])
+    c55_cog = float(hs.c55) + 2.0 * x_g * float(hs.c35) + x_g**2 * float(hs.c33)
+    dry = [math.sqrt(c / m) for c, m in ((hs.c33, mass), (c55_cog, i_yy)) if c > 0.0]
     w_lo, w_hi = (_LOWEST_FRACTION * min(dry), max(dry)) if dry else (0.1, 1.0)
     added, method = _sectional_added_mass_function(hull, w_lo, w_hi)
 
@@ -504,7 +508,7 @@ def natural_period_estimates(hull: Any) -> dict[str, Any]:
         return integrate_stations(x, added(w) * lever2)
 
     w3 = _solve_natural_frequency(mass, heave_added, float(hs.c33))
-    w5 = _solve_natural_frequency(i_yy, pitch_added, float(hs.c55))
+    w5 = _solve_natural_frequency(i_yy, pitch_added, c55_cog)
     a44 = mass * virtual_roll_gyradius(float(hull.gyradius[0]), ROLL_ADDED_INERTIA_FRACTION) ** 2
     w4 = math.sqrt(hs.c44 / a44) if hs.c44 > 0.0 else 0.0
 
