@@ -210,6 +210,28 @@ def test_example_4_18_pitch_amplitude_and_phase_in_head_seas():
     assert 90.0 + lag == pytest.approx(229.3, abs=0.05)
 
 
+def test_example_4_16_damped_pitch_decay_structure():
+    # Grade C (data of 4.15 partly illegible; omega_d printed both 0.947 and "0.7311"):
+    # only the structure of the solution theta = A e^{-nu t} sin(wd t - delta) (4.18g) is
+    # checked, with the legible nu = 0.090 and the omega_d = 0.947 that fits -delta = 1.48
+    nu, wd = 0.090, 0.947
+    osc = Oscillator(a=1.0, b=2 * nu, c=wd**2 + nu**2)
+    assert osc.damped_frequency == pytest.approx(wd, rel=1e-12)
+    minus_delta = np.arctan2(wd, nu)  # from theta(0) = 5 deg, theta'(0) = 0
+    assert minus_delta == pytest.approx(1.48, abs=0.005)
+    amp = 5.0 / np.sin(minus_delta)
+    # book: A = 5/sin 1.48 = 5.021 with -delta rounded; unrounded 5.0225
+    assert 5.0 / np.sin(1.48) == pytest.approx(5.021, abs=0.0005)
+    assert amp == pytest.approx(5.021, abs=0.002)
+    t = np.linspace(0, 20, 201)
+    book_form = amp * np.exp(-nu * t) * np.sin(wd * t + minus_delta)
+    assert np.allclose(osc.free_response(t, x0=5.0, v0=0.0).displacement, book_form)
+    # after n whole damped periods theta = 5 e^{-nu n Td}: 5.00, 2.74, 1.51, 0.83 deg
+    td = 2 * np.pi / wd
+    after = osc.free_response(np.arange(4) * td, x0=5.0, v0=0.0).displacement
+    assert after == pytest.approx([5.00, 2.74, 1.51, 0.83], abs=0.005)
+
+
 # ---------------------------------------------------------------------------------- roll
 
 
@@ -338,6 +360,8 @@ def test_example_4_26_roll_magnification_table_and_maximum_roll():
     w_peak = (-1 + np.sqrt(1 + 4 * coef * 0.992 * 0.405)) / (2 * coef)
     assert w_peak == pytest.approx(0.312, abs=0.001)
     assert 2 * np.pi * G / 0.312**2 == pytest.approx(2078, abs=0.5)
+    # alpha0 = pi H / L_w = 0.091: the wave height is illegible; H = 60 ft fits (notes)
+    assert np.pi * 60.0 / 2078.0 == pytest.approx(0.091, abs=0.0005)
     # phi_a = mu_max alpha0 sin(150 deg) = 2.82 alpha0; alpha0 = 0.091 -> 0.257 rad = 14.7 deg
     phi_a = float(peak_magnification(0.089)) * 0.5 * 0.091
     assert phi_a == pytest.approx(0.257, abs=0.0005)
