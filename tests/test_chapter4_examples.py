@@ -213,8 +213,9 @@ def test_example_4_18_pitch_amplitude_and_phase_in_head_seas():
 def test_example_4_16_damped_pitch_decay_structure():
     # Grade C (data of 4.15 partly illegible; omega_d printed both 0.947 and "0.7311"):
     # only the structure of the solution theta = A e^{-nu t} sin(wd t - delta) (4.18g) is
-    # checked, with the legible nu = 0.090 and the omega_d = 0.947 that fits -delta = 1.48
-    nu, wd = 0.090, 0.947
+    # checked, with nu = 0.0904 (printed 0.090, from b/(2a)) and the omega_d = 0.947 that
+    # fits -delta = 1.48
+    nu, wd = 0.0904, 0.947
     osc = Oscillator(a=1.0, b=2 * nu, c=wd**2 + nu**2)
     assert osc.damped_frequency == pytest.approx(wd, rel=1e-12)
     minus_delta = np.arctan2(wd, nu)  # from theta(0) = 5 deg, theta'(0) = 0
