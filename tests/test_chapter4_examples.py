@@ -216,6 +216,8 @@ def test_example_4_16_damped_pitch_decay_structure():
     # checked, with nu = 0.0904 (printed 0.090, from b/(2a)) and the omega_d = 0.947 that
     # fits -delta = 1.48
     nu, wd = 0.0904, 0.947
+    # nu = b/(2a), b = 2.5e6 ft-ton-s, a = 1.9 (15,000/g) 125^2 (Delta, k_yy inferred)
+    assert 2.5e6 / (2 * 1.9 * 15000.0 / G * 125.0**2) == pytest.approx(nu, abs=5e-5)
     osc = Oscillator(a=1.0, b=2 * nu, c=wd**2 + nu**2)
     assert osc.damped_frequency == pytest.approx(wd, rel=1e-12)
     minus_delta = np.arctan2(wd, nu)  # from theta(0) = 5 deg, theta'(0) = 0
