@@ -133,3 +133,19 @@ def test_bad_synthesis_inputs():
         synthesize_components(hs=0.0)
     with pytest.raises(SeakeepError, match="gamma"):
         synthesize_components(gamma=0.9)
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_record_does_not_repeat_within_three_hours(seed):
+    # The autocorrelation envelope |sum a^2/2 e^{i w tau}| / m0 of the synthesised sea (exact
+    # for a sum of sinusoids) stays at the n-component noise floor (~0.45 for n = 200 on a
+    # peaked JONSWAP) for all lags from T/2 to 3 h, T = 2 pi / dw; an equal-grid sea with the
+    # same bins has envelope exactly 1 at tau = T: it repeats.
+    comps = synthesize_components("jonswap", 4.0, 10.0, 3.3, n=200, seed=seed)
+    period = 2 * np.pi / comps.d_omega
+    tau = np.linspace(0.5 * period, 10800.0, 8000)
+    weights = 0.5 * comps.amplitude**2 / comps.m0
+    envelope = np.abs(np.exp(1j * np.outer(tau, comps.omega)) @ weights)
+    assert envelope.max() < 0.6
+    grid = 0.5 * 2 * np.pi / 10.0 + (np.arange(200) + 0.5) * comps.d_omega
+    assert abs(np.exp(1j * grid * period) @ weights) == pytest.approx(1.0, rel=1e-9)

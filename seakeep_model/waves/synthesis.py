@@ -43,10 +43,11 @@ Why random frequencies within equal bins: on an equal grid the record repeats af
 (286 s for Tp = 10 s and n = 100), far shorter than a 3-hour run. With one uniform random
 frequency per bin the record has no period at all: at lag 2 pi / dw the autocorrelation
 sum of a_i^2/2 cos(2 pi u_i) averages zero, leaving only the ~1/sqrt(n) noise floor that any
-n-component sea has. Unlike equal-energy bins it needs no inverse of the cumulative spectrum
-(no closed form for JONSWAP), so C repeats it exactly. The components do not depend on the
-run duration (the FMU has no such parameter, and a seed must give the same sea whatever the
-stop time); `duration` is only checked and recorded.
+n-component sea has (tests: the autocorrelation envelope stays below 0.6 of m0 for all lags
+up to 3 h with n = 200, where the equal grid returns to 1). Unlike equal-energy bins it needs
+no inverse of the cumulative spectrum (no closed form for JONSWAP), so C repeats it exactly.
+The components do not depend on the run duration (a seed must give the same sea whatever the
+stop time or duration); `duration` is only checked (> 0) and recorded.
 """
 
 from __future__ import annotations
