@@ -191,6 +191,29 @@ double sk_waves_elevation(int n, const double *amplitude, const double *omega,
     return sum;
 }
 
+void sk_waves_elevation_derivatives(int n, const double *amplitude, const double *omega,
+                                    const double *heading_deg, const double *phase,
+                                    const double *k, double t, double x, double y,
+                                    double speed, double out[3])
+{
+    double z = 0.0, zt = 0.0, ztt = 0.0;
+    int i;
+    for (i = 0; i < n; i++) {
+        double mu = heading_deg[i] * (SK_WAVES_PI / 180.0);
+        double cm = cos(mu), sm = sin(mu);
+        double spatial = k[i] * (x * cm + y * sm);
+        double we = omega[i] - k[i] * (speed * cm);
+        double psi = spatial - we * t + phase[i];
+        double c = cos(psi);
+        z += amplitude[i] * c;
+        zt += amplitude[i] * we * sin(psi);
+        ztt -= amplitude[i] * we * we * c;
+    }
+    out[0] = z;
+    out[1] = zt;
+    out[2] = ztt;
+}
+
 double sk_waves_elevation_earth(int n, const double *amplitude, const double *omega,
                                 const double *heading_deg, const double *phase,
                                 const double *k, double t, double x_e, double y_e)

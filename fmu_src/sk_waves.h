@@ -81,6 +81,15 @@ double sk_waves_elevation(int n, const double *amplitude, const double *omega,
                           const double *heading_deg, const double *phase, const double *k,
                           double t, double x, double y, double speed);
 
+/* Elevation and its time derivatives at (x, y) in ship axes, ship at constant speed:
+ * out[0] = zeta (m), out[1] = d zeta/dt (m/s), out[2] = d2 zeta/dt2 (m/s2), as seen from the
+ * moving point: with psi = k (x cos mu + y sin mu) - w_e t + eps, w_e = w - k U cos mu,
+ * zeta = sum a cos psi, zeta_t = sum a w_e sin psi, zeta_tt = -sum a w_e^2 cos psi. */
+void sk_waves_elevation_derivatives(int n, const double *amplitude, const double *omega,
+                                    const double *heading_deg, const double *phase,
+                                    const double *k, double t, double x, double y,
+                                    double speed, double out[3]);
+
 /* Elevation (m) at the earth point (x_e along the course, y_e to starboard) at time t (s):
  * sum a cos(k (x_e cos mu + y_e sin mu) - w t + eps). */
 double sk_waves_elevation_earth(int n, const double *amplitude, const double *omega,

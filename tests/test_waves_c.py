@@ -18,6 +18,7 @@ from seakeep_model.waves import (
     SPECTRUM_CODES,
     SplitMix64,
     elevation,
+    elevation_derivatives,
     elevation_earth,
     jonswap_normalisation,
     spectrum,
@@ -65,6 +66,9 @@ def lib(tmp_path_factory):
     so.sk_waves_elevation.argtypes = [ctypes.c_int, PD, PD, PD, PD, PD, D, D, D, D]
     so.sk_waves_elevation_earth.restype = D
     so.sk_waves_elevation_earth.argtypes = [ctypes.c_int, PD, PD, PD, PD, PD, D, D, D]
+    so.sk_waves_elevation_derivatives.restype = None
+    so.sk_waves_elevation_derivatives.argtypes = [ctypes.c_int, PD, PD, PD, PD, PD, D, D, D, D,
+                                                  PD]
     so.sk_waves_error_message.restype = ctypes.c_char_p
     so.sk_waves_error_message.argtypes = [ctypes.c_int]
     return so
@@ -126,6 +130,13 @@ def test_components_and_elevation_equal(lib, case):
     c_ship = np.array([lib.sk_waves_elevation(n, *ptrs, ti, 45.0, 3.0, 7.5) for ti in t])
     np.testing.assert_allclose(c_ship, elevation(py, t, 45.0, 3.0, 7.5), rtol=0,
                                atol=1e-12 * scale * n)  # phases ~1e4 rad: 1 ulp ~ 2e-12 rad
+    py_d = elevation_derivatives(py, t[::40], 45.0, 3.0, 7.5)
+    out = np.zeros(3)
+    for j, ti in enumerate(t[::40]):
+        lib.sk_waves_elevation_derivatives(n, *ptrs, ti, 45.0, 3.0, 7.5, out.ctypes.data_as(PD))
+        for m in range(3):  # each derivative scaled by its own magnitude (w_e^m a)
+            size = float(np.sum(np.abs(py.amplitude * py.encounter_omega(7.5) ** m)))
+            assert out[m] == pytest.approx(float(py_d[m][j]), abs=1e-12 * size)
     c_earth = np.array([lib.sk_waves_elevation_earth(n, *ptrs, ti, 120.0, -8.0) for ti in t])
     np.testing.assert_allclose(c_earth, elevation_earth(py, t, 120.0, -8.0), rtol=0,
                                atol=1e-12 * scale * n)

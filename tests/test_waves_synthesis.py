@@ -10,6 +10,7 @@ from seakeep_model.errors import SeakeepError
 from seakeep_model.waves import (
     SplitMix64,
     elevation,
+    elevation_derivatives,
     elevation_earth,
     spectrum_function,
     synthesize_components,
@@ -149,3 +150,15 @@ def test_record_does_not_repeat_within_three_hours(seed):
     assert envelope.max() < 0.6
     grid = 0.5 * 2 * np.pi / 10.0 + (np.arange(200) + 0.5) * comps.d_omega
     assert abs(np.exp(1j * grid * period) @ weights) == pytest.approx(1.0, rel=1e-9)
+
+
+def test_elevation_derivatives_are_the_time_derivatives_seen_by_the_moving_point():
+    comps = synthesize_components("jonswap", 3.0, 9.0, spreading=6.0, n=120, seed=21, depth=50.0)
+    t = np.linspace(10.0, 200.0, 97)
+    x, y, u = 30.0, 4.0, 7.0
+    zeta, rate, accel = elevation_derivatives(comps, t, x, y, u)
+    np.testing.assert_allclose(zeta, elevation(comps, t, x, y, u), atol=1e-12)
+    h = 1e-3  # central differences: error h^2 w^3 a ~ 1e-6 m/s
+    zp, zm = elevation(comps, t + h, x, y, u), elevation(comps, t - h, x, y, u)
+    np.testing.assert_allclose(rate, (zp - zm) / (2 * h), atol=1e-5)
+    np.testing.assert_allclose(accel, (zp - 2 * zeta + zm) / h**2, atol=1e-4)

@@ -68,6 +68,7 @@ from seakeep_model.waves.statistics import (
 from seakeep_model.waves.synthesis import (
     WaveComponents,
     elevation,
+    elevation_derivatives,
     elevation_earth,
     synthesize_components,
 )
@@ -76,7 +77,8 @@ __all__ = [
     "SPECTRUM_CODES", "RegularWave", "SeaStateStatistics", "SplitMix64", "WaveComponents",
     "add_harmonics", "angular_frequency", "band_spectral_density", "bandwidth", "bretschneider",
     "cos2s",
-    "cos2s_normalisation", "depth_regime", "elevation", "elevation_earth", "encounter_derivative",
+    "cos2s_normalisation", "depth_regime", "elevation", "elevation_derivatives",
+    "elevation_earth", "encounter_derivative",
     "encounter_frequency", "encounter_period", "encounter_spectral_moments",
     "encounter_spectrum", "energy_density",
     "fully_developed_peak_period", "group_velocity", "heading_for_encounter_frequency", "issc",

@@ -195,6 +195,30 @@ def elevation(comps: WaveComponents, t: ArrayLike, x: float = 0.0, y: float = 0.
     return _sum_cos(comps, t_arr.ravel(), spatial, we).reshape(t_arr.shape)
 
 
+def elevation_derivatives(comps: WaveComponents, t: ArrayLike, x: float = 0.0, y: float = 0.0,
+                          speed: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(zeta, d zeta/dt, d2 zeta/dt2) (m, m/s, m/s^2) at the point (x, y) of ship axes moving
+    at constant `speed`: with psi_i = k_i (x cos mu_i + y sin mu_i) - w_e,i t + eps_i,
+    zeta = sum a cos psi, zeta_t = sum a w_e sin psi, zeta_tt = -sum a w_e^2 cos psi.
+    The rates are those seen from the moving point (for motions relative to the wave)."""
+    t_arr = np.asarray(t, dtype=float)
+    flat = t_arr.ravel()
+    cm = np.cos(comps.heading_deg * _DEG)
+    sm = np.sin(comps.heading_deg * _DEG)
+    spatial = comps.k * (float(x) * cm + float(y) * sm)
+    we = comps.omega - comps.k * (float(speed) * cm)
+    out = np.empty((3, flat.size))
+    chunk = max(1, 2_000_000 // max(comps.n, 1))
+    for start in range(0, flat.size, chunk):
+        psi = spatial - we * flat[start:start + chunk, None] + comps.phase
+        c, s = np.cos(psi), np.sin(psi)
+        out[0, start:start + chunk] = c @ comps.amplitude
+        out[1, start:start + chunk] = s @ (comps.amplitude * we)
+        out[2, start:start + chunk] = -(c @ (comps.amplitude * we * we))
+    zeta, rate, accel = (row.reshape(t_arr.shape) for row in out)
+    return zeta, rate, accel
+
+
 def elevation_earth(comps: WaveComponents, t: ArrayLike, x_e: float = 0.0,
                     y_e: float = 0.0) -> np.ndarray:
     """Wave elevation (m) at a fixed earth point (x_e along the ship's course, y_e to its
