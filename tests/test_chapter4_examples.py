@@ -12,7 +12,12 @@ import numpy as np
 import pytest
 
 from seakeep_model.hull.mass import MassProperties, Weight, ballast_offset_for_gyradius
-from seakeep_model.motion.estimates import froude_scale, heave_period_from_form, roll_period
+from seakeep_model.motion.estimates import (
+    froude_scale,
+    heave_period_from_form,
+    roll_amplitude_effective_slope,
+    roll_period,
+)
 from seakeep_model.motion.harmonic import add_harmonics
 from seakeep_model.motion.oscillator import (
     Oscillator,
@@ -319,6 +324,10 @@ def test_example_4_25_undamped_forced_roll_in_beam_seas():
     # the ship rolls into the wave). Book's last digit is its rounding of Lambda.
     assert amp < 0.0
     assert abs(amp) == pytest.approx(0.0308, abs=0.00015)
+    # the same amplitude per unit wave amplitude: mu k sin(90 deg), za = alpha0/k
+    k = w**2 / G
+    per_unit = float(roll_amplitude_effective_slope(w, 0.0, 90.0, wn, 0.0, G))
+    assert per_unit * alpha0 / k == pytest.approx(abs(amp), rel=1e-12)
     assert np.degrees(abs(amp)) == pytest.approx(1.77, abs=0.015)
     period, w, lam, amp = results[600.0]
     assert (period, w) == (pytest.approx(10.82, abs=0.005), pytest.approx(0.581, abs=0.0005))
@@ -367,6 +376,10 @@ def test_example_4_26_roll_magnification_table_and_maximum_roll():
     assert np.pi * 60.0 / 2078.0 == pytest.approx(0.091, abs=0.0005)
     # phi_a = mu_max alpha0 sin(150 deg) = 2.82 alpha0; alpha0 = 0.091 -> 0.257 rad = 14.7 deg
     phi_a = float(peak_magnification(0.089)) * 0.5 * 0.091
+    # the same through the per-unit-amplitude form mu k |sin mu| at the peak frequency
+    per_slope = roll_amplitude_effective_slope(w_peak, speed, 150.0, 0.405, 0.089, G) / (
+        w_peak**2 / G)
+    assert float(per_slope) == pytest.approx(0.5 * 5.64, abs=0.005)
     assert phi_a == pytest.approx(0.257, abs=0.0005)
     assert np.degrees(phi_a) == pytest.approx(14.7, abs=0.05)
 

@@ -45,6 +45,8 @@ from scipy.optimize import brentq
 
 from seakeep_model.errors import SeakeepError
 from seakeep_model.hull.mass import virtual_roll_gyradius
+from seakeep_model.motion.oscillator import magnification
+from seakeep_model.waves import encounter_frequency, wave_number
 
 ArrayLike = float | np.ndarray
 
@@ -75,6 +77,7 @@ __all__ = [
     "pitch_restoring",
     "roll_exciting_moment",
     "roll_moment_coefficient",
+    "roll_amplitude_effective_slope",
     "roll_period",
     "sectional_added_mass",
     "sectional_heave_damping",
@@ -411,6 +414,29 @@ def roll_period(virtual_gyradius: float, gm: float, g: float) -> float:
     if gm <= 0.0:
         raise SeakeepError(f"GM_T must be > 0 for a roll period, got {gm!r}")
     return float(2.0 * np.pi * virtual_gyradius / np.sqrt(g * gm))
+
+
+def roll_amplitude_effective_slope(
+    omega: ArrayLike,
+    speed: float,
+    heading_deg: float,
+    natural_frequency: float,
+    damping_factor: float,
+    g: float,
+    depth: float = math.inf,
+) -> np.ndarray:
+    """Roll amplitude per unit wave amplitude (rad per unit length) of the book's 1-DOF roll.
+
+    phi_a / za = mu(|we|/wn, kappa) k |sin mu|: the exciting moment c alpha_e sin(we t) with the
+    effective wave slope alpha_e = k za sin mu (4.26d-f) and the magnification (4.31). An
+    amplitude only (the phase depends on the axes; the strip-theory RAOs carry it). The book
+    replaces BM_T by GM_T in the beam-sea moment; use it as the book's estimate.
+    """
+    w = np.asarray(omega, dtype=float)
+    we = np.abs(encounter_frequency(w, speed, heading_deg, depth, g))
+    k = wave_number(w, depth, g)
+    tuning = we / natural_frequency
+    return magnification(tuning, damping_factor) * k * abs(np.sin(np.radians(heading_deg)))
 
 
 # --------------------------------------------------------------------------------------------
