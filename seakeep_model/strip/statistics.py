@@ -98,7 +98,6 @@ def response_statistics(transfer: xr.DataArray, omega_e: xr.DataArray, hs: float
     h2d = _abs2_at_heading(h2, mu_tab, theta)                         # (S, D, W, ...)
     wed = _abs2_at_heading(np.abs(we), mu_tab, theta)                 # |we| interp (S, D, W)
     sea = _sea(omega, spectrum, hs, tp, gamma)                        # (W,)
-    shape_w = (1, len(theta), len(omega)) + (1,) * len(extra)
     dens = h2d * sea.reshape(1, 1, -1, *([1] * len(extra))) * wts.reshape(1, -1, 1,
                                                                          *([1] * len(extra)))
     spec = dens.sum(axis=1)                                           # (S, W, ...)
@@ -106,7 +105,6 @@ def response_statistics(transfer: xr.DataArray, omega_e: xr.DataArray, hs: float
 
     wed_b = wed.reshape(wed.shape + (1,) * len(extra))
     moments = {n: simpson((wed_b**n * dens).sum(axis=1), x=omega, axis=1) for n in (0, 2, 4)}
-    del shape_w
     rest = list(tr.dims[3:])
     coords = {"speed": tr["speed"].values}
     for d in rest:
