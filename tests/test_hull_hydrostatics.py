@@ -227,3 +227,34 @@ def test_section_submerged_rereferences_to_the_new_waterline():
     assert s.submerged(3.0).area == 0.0  # waterline below the keel: dry
     a, cy, cz = s.immersed(0.0, 0.0)
     assert (a, cy, cz) == pytest.approx((4.0, 0.0, 1.0))
+
+
+@pytest.mark.parametrize("name", ["wigley", "box", "lewis", "book_model"])
+def test_gz_slope_equals_gm_for_every_builtin(name):
+    """Two methods agree: the heeled-polygon GZ at 0.5 deg and GM_T from the waterplane
+    inertia (BM_T = I_T / V). The difference is the O(phi^2) BM tan^2/2 term, < 1e-4 of GM."""
+    hull = load_hull(name)
+    phi = math.radians(0.5)
+    assert hull.gz(0.5) / math.sin(phi) == pytest.approx(hull.hydrostatics.gm_t, rel=1e-3)
+
+
+def test_gz_free_trim():
+    """Free trim: symmetric hulls with G over B do not trim (same GZ as fixed trim); the book
+    model, whose LCG (0.48 ft fwd) is ahead of its Simpson LCB, trims by the head by the
+    small-angle amount theta = -(x_G - x_B)/GM_L."""
+    from seakeep_model.hull.hydrostatics import _free_trim_level, _PolygonSet
+
+    lewis = load_hull("lewis")
+    heel = np.array([10.0, 30.0, 60.0])
+    np.testing.assert_allclose(lewis.gz(heel, free_trim=True), lewis.gz(heel), atol=1e-9)
+    book = load_hull("book_model")
+    hs = book.hydrostatics
+    _, theta = _free_trim_level(_PolygonSet(book.sections), 0.0, hs.volume, book.cog, 0.0,
+                                0.0, book.length)
+    # linear theory drops terms of order theta^2 and the change of the (wall-sided)
+    # waterplane with trim: 3e-4 here, asserted to 2e-3
+    assert theta == pytest.approx(-(book.cog[0] - hs.lcb) / hs.gm_l, rel=2e-3)
+    # and upright GZ stays zero while the heeled levers change by the trim (a few mm)
+    gz_free = book.gz(np.array([0.0, 30.0]), free_trim=True)
+    assert gz_free[0] == pytest.approx(0.0, abs=1e-9)
+    assert abs(gz_free[1] - book.gz(30.0)) > 1e-4

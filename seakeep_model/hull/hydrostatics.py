@@ -23,9 +23,12 @@ over the stations (scipy.integrate.simpson), so the book's five-station tables a
 reproduced; across a section the polygon through its points is integrated exactly.
 
 GZ at large heel: for each heel angle the heeled waterline is moved (sinkage solved by
-Brent's method) until the immersed volume equals the upright one. Trim is held fixed (not
-free): exact for fore-aft symmetric hulls; for others the small trimming moment of the
-heeled buoyancy is ignored. The deck is watertight (sections are closed at the deck).
+Brent's method) until the immersed volume equals the upright one. By default trim is held
+fixed: exact for fore-aft symmetric hulls with G over the LCB; for others the trimming
+moment of the heeled buoyancy is ignored. `free_trim=True` also solves the trim so that B
+and G stay on one vertical (damped Newton on sinkage and trim). The deck is
+watertight (sections are closed at the deck); the ends are the end sections (no
+stem/transom beyond them).
 """
 
 from __future__ import annotations
@@ -37,6 +40,7 @@ import numpy as np
 from scipy.integrate import simpson
 from scipy.optimize import brentq
 
+from seakeep_model.errors import SeakeepError
 from seakeep_model.hull.section import Section
 
 HYDROSTATICS_UNITS: dict[str, str] = {
@@ -179,10 +183,13 @@ class _PolygonSet:
         self.next = _next_in_group(self.pid)
         self.radius = float(np.max(np.hypot(self.y, self.z))) if self.y.size else 0.0
 
-    def immersed(self, heel: float, sinkage: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Per-section area and centroid (y, z) below the waterline of Section.immersed."""
+    def immersed(self, heel: float, sinkage: float | np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Per-section area and centroid (y, z) below the waterline of Section.immersed;
+        `sinkage` is one number or one per section."""
         ny, nz = np.sin(heel), np.cos(heel)
-        d = ny * self.y + nz * self.z + sinkage
+        level = np.broadcast_to(np.asarray(sinkage, dtype=float), (self.n,))[self.pid]
+        d = ny * self.y + nz * self.z + level
         d1 = d[self.next]
         y1, z1 = self.y[self.next], self.z[self.next]
         inside = d >= 0.0
@@ -220,12 +227,17 @@ def _next_in_group(pid: np.ndarray) -> np.ndarray:
 
 
 def gz_curve(sections: Sequence[Section], volume: float, cog: np.ndarray,
-             heel_deg: np.ndarray) -> np.ndarray:
+             heel_deg: np.ndarray, free_trim: bool = False) -> np.ndarray:
     """Righting lever GZ (m, positive restoring) at each heel angle (deg), constant volume.
 
     GZ = (y_B - y_G) cos(phi) - (z_B - z_G) sin(phi): the horizontal distance from G to the
     line of action of the buoyancy, positive when buoyancy acts on the low (starboard) side
-    for a starboard-down heel phi > 0. Fixed trim (see the module docstring).
+    for a starboard-down heel phi > 0. The volume is held at `volume` (the design waterline's).
+
+    Fixed trim (default): only the sinkage is solved. `free_trim=True` also solves the trim
+    angle theta (bow up +) so that the centre of buoyancy is on the same earth vertical as G
+    longitudinally: a body point is then wet where
+    y sin(phi) + z cos(phi) >= (x sin(theta) - s)/cos(theta) (heel first, then trim).
     """
     polys = _PolygonSet(sections)
     x = polys.x
@@ -233,15 +245,72 @@ def gz_curve(sections: Sequence[Section], volume: float, cog: np.ndarray,
     heel = np.deg2rad(np.asarray(heel_deg, dtype=float).ravel())
     out = np.empty(heel.size)
     r = polys.radius * 1.01 + 1e-9
+    length = float(x[-1] - x[0]) if x.size > 1 else 1.0
+    trim = 0.0
     for i, phi in enumerate(heel):
 
         def excess(s: float, phi: float = phi) -> float:
             return integrate(polys.immersed(phi, s)[0], x) - volume
 
         s = brentq(excess, -r, r, xtol=1e-12 * r, rtol=1e-13, maxiter=200)
-        area, cy, cz = polys.immersed(phi, s)
+        level: float | np.ndarray = s
+        if free_trim:
+            level, trim = _free_trim_level(polys, phi, volume, cog, s, trim, length)
+        area, cy, cz = polys.immersed(phi, level)
         vol = integrate(area, x)
         yb = integrate(area * cy, x) / vol
         zb = integrate(area * cz, x) / vol
         out[i] = (yb - cog[1]) * np.cos(phi) - (zb - cog[2]) * np.sin(phi)
     return out.reshape(shape)
+
+
+def _free_trim_level(polys: _PolygonSet, phi: float, volume: float, cog: np.ndarray,
+                     s0: float, trim0: float, length: float) -> tuple[np.ndarray, float]:
+    """Per-section sinkage and trim angle (rad) of the free-floating hull at heel phi."""
+    x = polys.x
+
+    def levels(s: float, theta: float) -> np.ndarray:
+        return (s - x * np.sin(theta)) / np.cos(theta)
+
+    def residual(v: np.ndarray) -> np.ndarray:
+        s, theta = v
+        area, cy, cz = polys.immersed(phi, levels(s, theta))
+        vol = integrate(area, x)
+        if vol <= 0.0:
+            return np.array([-1.0, 0.0])
+        xb = integrate(area * x, x) / vol
+        vb = integrate(area * (cy * np.sin(phi) + cz * np.cos(phi)), x) / vol
+        vg = cog[1] * np.sin(phi) + cog[2] * np.cos(phi)
+        # earth-longitudinal positions X = x cos(theta) + sin(theta) (vertical after heel)
+        dx = (xb - cog[0]) * np.cos(theta) + (vb - vg) * np.sin(theta)
+        return np.array([vol / volume - 1.0, dx / length])
+
+    # Newton on (s, theta) with finite-difference Jacobian steps sized to the hull
+    # (library solvers take relative steps, useless at s = theta = 0), halving steps
+    # until the residual drops.
+    v = np.array([s0, trim0])
+    f = residual(v)
+    steps = np.array([1e-7 * length, 1e-7])
+    for _ in range(50):
+        if np.max(np.abs(f)) < 1e-12:
+            break
+        jac = np.column_stack([(residual(v + np.eye(2)[j] * steps[j]) - f) / steps[j]
+                               for j in range(2)])
+        try:
+            dv = np.linalg.solve(jac, -f)
+        except np.linalg.LinAlgError:
+            break
+        lam = 1.0
+        while lam > 1e-4:
+            trial = residual(v + lam * dv)
+            if np.max(np.abs(trial)) < np.max(np.abs(f)):
+                v, f = v + lam * dv, trial
+                break
+            lam *= 0.5
+        else:
+            break
+    if np.max(np.abs(f)) > 1e-9:
+        raise SeakeepError(f"GZ with free trim: no equilibrium found at heel "
+                           f"{np.rad2deg(phi):.4g} deg (residual {np.max(np.abs(f)):.2g})")
+    s, theta = v
+    return levels(s, theta), float(theta)

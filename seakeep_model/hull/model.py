@@ -71,10 +71,12 @@ class Hull:
         return compute_hydrostatics(self.sections, self.rho, self.g, self.mass, self.cog,
                                     self.length, self.beam, self.draft)
 
-    def gz(self, heel_deg: np.ndarray | float) -> np.ndarray:
-        """Righting lever GZ (m) at the heel angles (deg, + starboard down), constant
-        displacement volume, fixed trim (see hull.hydrostatics.gz_curve)."""
-        return gz_curve(self.sections, self.hydrostatics.volume, self.cog, heel_deg)
+    def gz(self, heel_deg: np.ndarray | float, free_trim: bool = False) -> np.ndarray:
+        """Righting lever GZ (m) at the heel angles (deg, + starboard down) at the design
+        waterline's displacement volume; fixed trim unless `free_trim`
+        (see hull.hydrostatics.gz_curve)."""
+        return gz_curve(self.sections, self.hydrostatics.volume, self.cog, heel_deg,
+                        free_trim=free_trim)
 
     def __repr__(self) -> str:
         return (f"Hull({self.name!r}, kind={self.kind!r}, L={self.length:.4g} m, "
