@@ -96,6 +96,13 @@ def test_smith_correction_forms():
                                        smith_depth=np.full(5, 0.5))
     assert single == pytest.approx(plain * np.exp(-k * 0.5), rel=1e-12)
     assert per_station == pytest.approx(single, rel=1e-12)
+    # a section-wise depth weights each strip: deeper forward sections lose more force
+    deeper_fwd = heave_exciting_force(X_MID, HALF, k, 120.0, 0.2, RHO, G,
+                                      smith_depth=[0, 1.0, 0.5, 0.5, 0])
+    assert deeper_fwd < single
+    m_plain = pitch_exciting_moment(X_MID, HALF, k, 120.0, 0.2, RHO, G)
+    m_smith = pitch_exciting_moment(X_MID, HALF, k, 120.0, 0.2, RHO, G, smith_depth=0.5)
+    assert m_smith == pytest.approx(m_plain * np.exp(-k * 0.5), rel=1e-12)
     # exact Froude-Krylov depth of a rectangular section is its draft
     z = np.array([T, 0.0, -0.5])  # keel corner first, as hull.Section (z strictly decreasing)
     y = np.array([B / 2, B / 2, B / 2])

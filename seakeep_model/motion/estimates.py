@@ -289,14 +289,17 @@ def pitch_exciting_moment(
     wave_amplitude: float,
     rho: float,
     g: float,
+    smith_depth: ArrayLike | None = None,
 ) -> float:
     """M0 = 2 rho g za int y x sin(k x cos mu) dx (book 4.19d); M = M0 sin(we t).
 
-    The book's sign (bow-down moment positive in its axes); 0 in beam seas.
+    The book's sign (bow-down moment positive in its axes); 0 in beam seas. The book uses
+    the surface wave (smith_depth None); smith_depth as in `heave_exciting_force`.
     """
     xs = np.asarray(x, dtype=float)
     kx = wave_number * xs * np.cos(np.radians(heading_deg))
-    integral = integrate_stations(xs, np.asarray(half_breadth) * xs * np.sin(kx))
+    smith = 1.0 if smith_depth is None else np.exp(-wave_number * np.asarray(smith_depth, float))
+    integral = integrate_stations(xs, np.asarray(half_breadth) * smith * xs * np.sin(kx))
     return 2.0 * rho * g * wave_amplitude * integral
 
 
