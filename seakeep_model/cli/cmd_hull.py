@@ -7,7 +7,7 @@ JSON contract (all SI; `units` maps every numeric key to its unit):
     km_l, z_b, i_t, i_l, block, prismatic, midship, waterplane), mass, cog [x, y, z],
     gyradius [kxx, kyy, kzz], inertia (3x3 about the cog), period_heave, period_pitch,
     period_roll (seakeep_model.motion.estimates.natural_periods), gz {heel_deg: [...],
-    gz: [...]}, units.
+    gz: [...], free_trim: bool}, units.
 Conventions: body axes x forward, y starboard, z down, origin midship in the waterplane;
 lcf/lcb are x; kb, kg above the keel; c35 < 0 when the LCF is forward; c55 about midship.
 """
@@ -36,6 +36,8 @@ def register(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--heel", default="0,10,20,30,40,50,60", metavar="LIST",
                         help="heel angles for the GZ curve, deg, comma-separated "
                              "(default 0,10,...,60)")
+    parser.add_argument("--free-trim", action="store_true",
+                        help="GZ with the hull free to trim (default: fixed trim)")
 
 
 def _heels(text: str) -> list[float]:
@@ -48,7 +50,7 @@ def _heels(text: str) -> list[float]:
     return values
 
 
-def hull_report(hull, heel_deg: list[float]) -> dict:
+def hull_report(hull, heel_deg: list[float], free_trim: bool = False) -> dict:
     """The report of `seakeep hull` as a dict (the JSON contract of the module docstring)."""
     import warnings
 
@@ -59,7 +61,7 @@ def hull_report(hull, heel_deg: list[float]) -> dict:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # estimates' fallback notice
         periods = natural_periods(hull)
-    gz = hull.gz(heel_deg)
+    gz = hull.gz(heel_deg, free_trim=free_trim)
     report = {
         "name": hull.name, "kind": hull.kind, "source": hull.source,
         "length": hull.length, "beam": hull.beam, "draft": hull.draft,
@@ -72,7 +74,7 @@ def hull_report(hull, heel_deg: list[float]) -> dict:
         "mass": hull.mass, "cog": hull.cog, "gyradius": hull.gyradius, "inertia": hull.inertia,
         "period_heave": periods["period_heave"], "period_pitch": periods["period_pitch"],
         "period_roll": periods["period_roll"],
-        "gz": {"heel_deg": list(heel_deg), "gz": gz},
+        "gz": {"heel_deg": list(heel_deg), "gz": gz, "free_trim": free_trim},
     })
     report["units"] = {**_PARTICULAR_UNITS, **HYDROSTATICS_UNITS}
     return report
@@ -105,7 +107,8 @@ def _text(r: dict) -> str:
     out.append(format_table(names))
     out += ["", "Uncoupled natural periods (seakeep_model.motion.estimates)"]
     out.append(format_table(rows(["period_heave", "period_pitch", "period_roll"])))
-    out += ["", "GZ (constant displacement, fixed trim)"]
+    trim = "free trim" if r["gz"]["free_trim"] else "fixed trim"
+    out += ["", f"GZ (constant displacement, {trim})"]
     out.append(format_table([(f"heel {h:g} deg", float(v), "m")
                              for h, v in zip(r["gz"]["heel_deg"], r["gz"]["gz"], strict=True)]))
     return "\n".join(out)
@@ -117,6 +120,6 @@ def run(args: argparse.Namespace) -> int:
 
     heels = _heels(args.heel)
     hull = load_hull(args.hull)
-    report = hull_report(hull, heels)
+    report = hull_report(hull, heels, free_trim=args.free_trim)
     print(dumps_json(report) if args.json else _text(report))
     return 0
