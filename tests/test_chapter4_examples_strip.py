@@ -157,3 +157,25 @@ def test_example_4_23_roll_exciting_moment_at_120_deg():
     i_t = 2 / 3 * integrate_stations(X_MID, HALF**3)
     beam_sea = roll_exciting_moment(X_MID, HALF, 0.327, 90.0, 0.2, 1.93, G)
     assert beam_sea == pytest.approx(1.93 * G * 0.327 * 0.2 * i_t, rel=1e-12)
+
+
+def test_example_4_1_with_computed_lewis_coefficients_instead_of_the_chart():
+    # the built-in hull "book_model" is the Example 4.1 model (SI); the sections module's
+    # Lewis-form heave added mass at we = 4.811 rad/s stands in for the Fig. 4.4 chart
+    hull_module = pytest.importorskip("seakeep_model.hull")
+    sections_module = pytest.importorskip("seakeep_model.sections")
+    from seakeep_model.units import SLUG
+
+    hull = hull_module.load_hull("book_model")
+    coef = sections_module.compute_sections(hull.sections, np.array([OMEGA_E]),
+                                            rho=hull.rho, g=hull.g)
+    beams = np.array([s.beam for s in hull.sections])
+    wet = beams > 0
+    c_lewis = coef.a33[wet, 0] / (hull.rho * np.pi * beams[wet] ** 2 / 8)
+    # stations aft -> fwd: 15 (beta 0.928), 10, 5 (beta 0.993). The chart is read to two
+    # decimals (0.98) at beta 0.993; at beta 0.928 the book interpolates between the chart's
+    # beta curves (0.84 vs Lewis 0.81): 0.04
+    assert c_lewis[1:] == pytest.approx([0.98, 0.98], abs=0.01)
+    assert c_lewis[0] == pytest.approx(0.84, abs=0.04)
+    added = integrate_stations(hull.stations, coef.a33[:, 0]) / SLUG  # slug = lb-s^2/ft
+    assert added == pytest.approx(75.6, rel=0.025)  # follows from the C differences
