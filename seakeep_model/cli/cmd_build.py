@@ -1,0 +1,49 @@
+"""`seakeep build HULL -o ship.fmu [--fmi 2|3]`: build the seakeeping FMU of a hull.
+
+Strip theory -> HydroDatabase -> radiation fit and CasADi model -> generated C -> compiled
+binary -> .fmu (Co-Simulation and Model Exchange). Progress lines go to stderr; the path of
+the FMU is printed on stdout.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+
+NAME = "build"
+HELP = "build the seakeeping FMU (FMI 2.0 or 3.0, Co-Simulation + Model Exchange) of a hull"
+
+
+def register(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("hull", help="built-in hull name (e.g. wigley) or a hull file path")
+    parser.add_argument("-o", "--output", default=None, metavar="FILE.fmu",
+                        help="output file (default: <hull name>.fmu)")
+    parser.add_argument("--fmi", type=int, choices=(2, 3), default=2,
+                        help="FMI version (default 2, what the Open Simulation Platform reads)")
+    parser.add_argument("--max-step", type=float, default=0.05, metavar="S",
+                        help="default of the parameter solver.max_step, s (default 0.05)")
+    parser.add_argument("-q", "--quiet", action="store_true", help="no progress lines")
+
+
+def run(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from build_fmu.hull import build_from_hull
+    from seakeep_model.errors import SeakeepError
+
+    if not (args.max_step > 0):
+        raise SeakeepError(f"--max-step {args.max_step}: must be > 0")
+    out = args.output or f"{Path(str(args.hull)).stem}.fmu"
+    if not out.endswith(".fmu"):
+        raise SeakeepError(f"-o {out}: the file name must end in .fmu")
+    t0 = time.perf_counter()
+
+    def progress(msg: str) -> None:
+        if not args.quiet:
+            print(f"[{time.perf_counter() - t0:6.1f} s] {msg}", file=sys.stderr, flush=True)
+
+    path = build_from_hull(args.hull, out, args.fmi, progress=progress, max_step=args.max_step)
+    progress(f"done: {path} (FMI {args.fmi}.0)")
+    print(path)
+    return 0
