@@ -31,7 +31,7 @@ range (tested up to K B/2 = 6: no condition-number spikes, coefficients within 2
 multipoles through the plain method's irregular frequencies). A lid reaching the hull
 (span 1) spoils the accuracy near the waterline corner (5-10 % at 40 panels), hence the
 span 0.7. `lid=False` gives the plain Frank method (tests, comparison).
-Cost: about 5 ms per frequency for 40 panels (scipy exp1 on ~10^4 complex points).
+Cost: about 10-15 ms per frequency for 60 panels (scipy exp1 on ~2e4 complex points).
 omega -> inf: the same panels with G = ln|w - w0| - ln|w + conj(w0)| (phi = 0 on the surface).
 """
 
@@ -44,7 +44,7 @@ import numpy as np
 from ..errors import SeakeepError
 from .free_surface import pv_wave_integral
 
-N_PANELS = 40
+N_PANELS = 60
 LID_FACTOR = 1.0
 LID_SPAN = 0.7
 
