@@ -31,6 +31,7 @@ def test_json_contract_box():
     assert data["gm_t"] == pytest.approx(hs.gm_t, rel=1e-12)
     assert data["units"]["c44"] == "N.m/rad" and data["units"]["period_roll"] == "s"
     assert data["water_depth"] is None  # deep water
+    assert data["mass_over_displacement"] == pytest.approx(1.0) and data["lcg_minus_lcb"] == 0
     assert data["gz"]["heel_deg"] == [0.0, 10.0, 20.0]
     assert data["gz"]["gz"] == pytest.approx(list(hull.gz([0.0, 10.0, 20.0])), rel=1e-12)
     # periods are physical: heave and pitch a few seconds, roll from GM and kxx

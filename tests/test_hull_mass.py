@@ -145,3 +145,21 @@ def test_kato_virtual_roll_gyradius_notes_example():
     assert k / B == pytest.approx(0.37, abs=0.005)
     with pytest.raises(SeakeepError):
         kato_virtual_roll_gyradius(B, 8.0, 0.7, 0.85, 16.0, f="submarine")
+
+
+def test_hull_weight_shift_lowers_gm_by_w_dz_over_m():
+    """Raising a weight w by dz raises G by w dz / m: GM_T and GM_L fall by that, and the
+    hydrostatics of the copy are recomputed (the original hull is unchanged)."""
+    from seakeep_model.hull import load_hull
+
+    hull = load_hull("wigley")
+    w = Weight(0.01 * hull.mass, [10.0, 0.0, 2.0])
+    moved = hull.with_mass_properties(hull.mass_properties.shift(w, [10.0, 0.0, -3.0]))
+    drop = 0.01 * 5.0
+    assert hull.hydrostatics.gm_t - moved.hydrostatics.gm_t == pytest.approx(drop, rel=1e-12)
+    assert hull.hydrostatics.gm_l - moved.hydrostatics.gm_l == pytest.approx(drop, rel=1e-12)
+    assert moved.cog[2] == pytest.approx(2.0 - drop) and hull.cog[2] == 2.0
+    # I_xx: the weight goes from G's height to 5 m above it (+ w 5^2 about the old G), then
+    # the transfer to the new G removes m (0.05)^2 (parallel axis)
+    i_xx = hull.inertia[0, 0] + w.mass * 25.0 - hull.mass * drop**2
+    assert moved.inertia[0, 0] == pytest.approx(i_xx, rel=1e-12)

@@ -5,7 +5,9 @@ JSON contract (all SI; `units` maps every numeric key to its unit):
     water_depth (null = deep water), the Hydrostatics fields (volume, displacement,
     waterplane_area, lcf, lcb, kb, bm_t, bm_l, gm_t, gm_l, c33, c35, c55, c44, kg, km_t,
     km_l, z_b, i_t, i_l, block, prismatic, midship, waterplane), mass, cog [x, y, z],
-    gyradius [kxx, kyy, kzz], inertia (3x3 about the cog), period_heave, period_pitch,
+    gyradius [kxx, kyy, kzz], inertia (3x3 about the cog), mass_over_displacement and
+    lcg_minus_lcb (1 and 0 when the hull floats level at its design waterline), period_heave,
+    period_pitch,
     period_roll (seakeep_model.motion.estimates.natural_periods), gz {heel_deg: [...],
     gz: [...], free_trim: bool}, units.
 Conventions: body axes x forward, y starboard, z down, origin midship in the waterplane;
@@ -25,7 +27,8 @@ HELP = "hydrostatics, mass properties, natural periods and GZ of a hull (built-i
 _PARTICULAR_UNITS = {
     "length": "m", "beam": "m", "draft": "m", "moulded_depth": "m", "freeboard": "m",
     "n_stations": "1", "rho": "kg/m3", "g": "m/s2", "water_depth": "m", "mass": "kg",
-    "cog": "m", "gyradius": "m", "inertia": "kg.m2", "period_heave": "s",
+    "cog": "m", "gyradius": "m", "inertia": "kg.m2", "mass_over_displacement": "1",
+    "lcg_minus_lcb": "m", "period_heave": "s",
     "period_pitch": "s", "period_roll": "s", "gz.heel_deg": "deg", "gz.gz": "m",
 }
 
@@ -72,6 +75,9 @@ def hull_report(hull, heel_deg: list[float], free_trim: bool = False) -> dict:
     report.update(hs.as_dict())
     report.update({
         "mass": hull.mass, "cog": hull.cog, "gyradius": hull.gyradius, "inertia": hull.inertia,
+        # equilibrium at the design waterline needs both 1 and 0
+        "mass_over_displacement": hull.mass / hs.displacement,
+        "lcg_minus_lcb": float(hull.cog[0]) - hs.lcb,
         "period_heave": periods["period_heave"], "period_pitch": periods["period_pitch"],
         "period_roll": periods["period_roll"],
         "gz": {"heel_deg": list(heel_deg), "gz": gz, "free_trim": free_trim},
@@ -104,6 +110,8 @@ def _text(r: dict) -> str:
     names += [(f"cog_{a}", float(v), "m") for a, v in zip("xyz", r["cog"], strict=True)]
     axes = ("xx", "yy", "zz")
     names += [(f"k_{a}", float(v), "m") for a, v in zip(axes, r["gyradius"], strict=True)]
+    names += [("mass_over_displacement", r["mass_over_displacement"], "1"),
+              ("lcg_minus_lcb", r["lcg_minus_lcb"], "m")]
     out.append(format_table(names))
     out += ["", "Uncoupled natural periods (seakeep_model.motion.estimates)"]
     out.append(format_table(rows(["period_heave", "period_pitch", "period_roll"])))

@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 
 import numpy as np
 
 from seakeep_model.hull.hydrostatics import Hydrostatics, compute_hydrostatics, gz_curve
+from seakeep_model.hull.mass import MassProperties
 from seakeep_model.hull.section import Section
 from seakeep_model.hull.tables import Frequencies, LiftingSurface, RollDamping, Speeds
 
@@ -64,6 +65,16 @@ class Hull:
     @property
     def deep_water(self) -> bool:
         return math.isinf(self.depth)
+
+    @property
+    def mass_properties(self) -> MassProperties:
+        """Mass, cog and inertia as a MassProperties (to add, remove or shift weights)."""
+        return MassProperties(self.mass, self.cog.copy(), self.inertia.copy())
+
+    def with_mass_properties(self, mp: MassProperties) -> Hull:
+        """A copy of this hull with other mass properties (e.g. after a weight shift)."""
+        return replace(self, mass=float(mp.mass), cog=np.asarray(mp.cog, dtype=float),
+                       inertia=np.asarray(mp.inertia, dtype=float))
 
     @cached_property
     def hydrostatics(self) -> Hydrostatics:
