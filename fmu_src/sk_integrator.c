@@ -5,7 +5,8 @@
  * Each stage value Y solves Y = x + h a + g h f(t_s, Y), by Newton iterations with the
  * matrix I - g h J, J = df/dx at the start of the step (re-evaluated at the current iterate
  * once if the iterations stall).  For a linear model one iteration is exact; the second
- * confirms convergence. */
+ * confirms convergence.  On convergence the stage derivative is taken from the stage
+ * equation, K = (Y - base) / (g h), which saves one evaluation of f per stage. */
 #include "sk_integrator.h"
 
 #include <math.h>
@@ -97,23 +98,28 @@ static int solve_stage(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, dou
 {
     int n = s->n, it, i, refreshed = 0;
     for (;;) {
+        double emax_prev = HUGE_VAL;
         for (it = 0; it < s->newton_max; it++) {
-            int converged = 1;
+            double emax = 0.0;
             if (rhs(ctx, ts, s->Y, K)) return 2;
             s->n_rhs++;
             for (i = 0; i < n; i++) s->r[i] = -(s->Y[i] - base[i] - gh * K[i]);
             sk_lu_solve(n, s->M, s->piv, s->r);
             for (i = 0; i < n; i++) {
-                double y = s->Y[i] + s->r[i];
-                if (!isfinite(y)) return 1;
-                if (fabs(s->r[i]) > s->rtol * (fabs(y) + fabs(base[i])) + 1e-300) converged = 0;
-                s->Y[i] = y;
+                /* correction relative to the size of the terms of this stage equation */
+                double scale = fabs(s->Y[i]) + fabs(base[i]) + fabs(gh * K[i]) + 1e-300;
+                double e = fabs(s->r[i]) / scale;
+                s->Y[i] += s->r[i];
+                if (!isfinite(s->Y[i])) return 1;
+                if (e > emax) emax = e;
             }
-            if (converged) {
-                if (rhs(ctx, ts, s->Y, K)) return 2;    /* K consistent with the final Y */
-                s->n_rhs++;
+            /* converged: corrections below rtol, or stalled at rounding level (a linear
+             * model is solved exactly by the first iteration; later ones are rounding) */
+            if (emax <= s->rtol || (it >= 2 && emax >= 0.5 * emax_prev && emax <= 1e-7)) {
+                for (i = 0; i < n; i++) K[i] = (s->Y[i] - base[i]) / gh;  /* no extra f */
                 return 0;
             }
+            emax_prev = emax;
         }
         if (refreshed) return 1;
         refreshed = 1;                 /* stalled: Jacobian at the current iterate */
