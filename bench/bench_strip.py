@@ -1,0 +1,134 @@
+"""Benchmark: the full strip-theory RAO table of a 21-station hull, and Capytaine beside it.
+
+    .venv/bin/python bench/bench_strip.py [--hull wigley] [--capytaine-panels 600]
+                                          [--no-capytaine] [--json]
+
+Strip theory: 60 wave frequencies x 13 headings (0..180 deg) x 3 speeds (Fn 0, 0.15, 0.3).
+Timed separately: the 2-D section hydrodynamics (computed once on a frequency grid,
+seakeep_model.sections) and the strip integrals + excitation + coupled solve
+(seakeep_model.strip). Goal: total under 2 s.
+
+Capytaine (optional; `pip install capytaine` into .venv, NOT a project dependency) solves
+the same hull (a Wigley mesh of about --capytaine-panels panels) at zero speed for the same
+60 frequencies and 13 headings (radiation in 6 dofs + diffraction); the bench reports the
+ratio of its time to the strip-theory time for the zero-speed table and for the whole
+table. If Capytaine is not importable the bench says so and reports the strip time alone.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import time
+
+import numpy as np
+
+N_OMEGA, HEADINGS, FROUDE = 60, np.arange(0.0, 181.0, 15.0), (0.0, 0.15, 0.3)
+
+
+def strip_times(hull_name: str) -> dict:
+    from seakeep_model.hull import load_hull
+    from seakeep_model.strip.build import encounter_range
+    from seakeep_model.strip.model import strip_model
+    from seakeep_model.strip.rao import solve_rao
+    from seakeep_model.strip.ship import ship_from_hull
+
+    hull = load_hull(hull_name)
+    scale = math.sqrt(hull.g / hull.length)
+    omega = scale * np.linspace(0.6, 6.0, N_OMEGA)
+    speed = np.array(FROUDE) * math.sqrt(hull.g * hull.length)
+    lo, hi = encounter_range(omega, HEADINGS, speed, hull.g)
+    t0 = time.perf_counter()
+    ship = ship_from_hull(hull, np.geomspace(0.98 * min(lo, omega[0]), 1.02 * hi, 100))
+    t1 = time.perf_counter()
+    model = strip_model(ship, roll_damping=None)
+    ds = solve_rao(model, omega, HEADINGS, speed)
+    t2 = time.perf_counter()
+    solve_rao(model, omega, HEADINGS, speed[:1])
+    t3 = time.perf_counter()
+    return {"hull": hull.name, "stations": len(hull.sections), "omega": omega,
+            "n_cases": int(ds["rao"].shape[0] * ds["rao"].shape[1] * ds["rao"].shape[2]),
+            "sections_s": t1 - t0, "strip_s": t2 - t1, "total_s": t2 - t0,
+            "zero_speed_total_s": (t1 - t0) + (t3 - t2), "hull_obj": hull}
+
+
+def wigley_mesh(length: float, beam: float, draft: float, n_panels: int):
+    """A closed-at-the-keel Wigley hull mesh (Capytaine, z up), about n_panels quads."""
+    import capytaine as cpt
+
+    nz = max(4, int(round(math.sqrt(n_panels / 2 / 4))))
+    nx = max(8, int(round(n_panels / 2 / nz)))
+    x = np.linspace(-length / 2, length / 2, nx + 1)
+    z = -draft * (1 - np.cos(np.linspace(0, math.pi / 2, nz + 1)))  # refine near the surface
+    xx, zz = np.meshgrid(x, z, indexing="ij")
+    yy = beam / 2 * (1 - (2 * xx / length) ** 2) * (1 - (zz / draft) ** 2)
+    verts, faces = [], []
+    for side in (1.0, -1.0):
+        base = len(verts)
+        verts += list(np.stack([xx.ravel(), side * yy.ravel(), zz.ravel()], axis=1))
+        for i in range(nx):
+            for j in range(nz):
+                a, b = base + i * (nz + 1) + j, base + (i + 1) * (nz + 1) + j
+                quad = [a, b, b + 1, a + 1] if side > 0 else [a, a + 1, b + 1, b]
+                faces.append(quad)
+    mesh = cpt.Mesh(np.array(verts), np.array(faces), name="wigley")
+    return mesh
+
+
+def capytaine_time(hull, omega: np.ndarray, n_panels: int) -> dict:
+    import capytaine as cpt
+    import xarray as xr
+
+    cpt.set_logging("ERROR")
+    mesh = wigley_mesh(hull.length, hull.beam, hull.draft, n_panels)
+    cog = (0.0, 0.0, -float(hull.cog[2]))
+    body = cpt.FloatingBody(mesh=mesh, dofs=cpt.rigid_body_dofs(rotation_center=cog),
+                            center_of_mass=cog, mass=hull.mass)
+    test = xr.Dataset(coords={"omega": omega, "wave_direction": -np.deg2rad(HEADINGS),
+                              "radiating_dof": list(body.dofs), "water_depth": [np.inf],
+                              "rho": [hull.rho]})
+    solver = cpt.BEMSolver()
+    t0 = time.perf_counter()
+    solver.fill_dataset(test, body, progress_bar=False)
+    return {"capytaine_s": time.perf_counter() - t0, "panels": mesh.nb_faces,
+            "version": cpt.__version__}
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--hull", default="wigley")
+    p.add_argument("--capytaine-panels", type=int, default=600)
+    p.add_argument("--no-capytaine", action="store_true")
+    p.add_argument("--json", action="store_true")
+    args = p.parse_args()
+    res = strip_times(args.hull)
+    hull, omega = res.pop("hull_obj"), res.pop("omega")
+    report = {k: v for k, v in res.items()}
+    report["goal_s"] = 2.0
+    report["goal_met"] = res["total_s"] < 2.0
+    if not args.no_capytaine:
+        try:
+            import capytaine  # noqa: F401
+        except ImportError:
+            report["capytaine"] = "not installed (pip install capytaine into .venv to compare)"
+        else:
+            if not hull.name.startswith("wigley"):
+                report["capytaine"] = "comparison meshes the Wigley form only"
+            else:
+                cap = capytaine_time(hull, omega, args.capytaine_panels)
+                report.update(cap)
+                report["ratio_capytaine_over_strip_zero_speed"] = (
+                    cap["capytaine_s"] / res["zero_speed_total_s"])
+                report["ratio_capytaine_over_strip_full_table"] = (
+                    cap["capytaine_s"] / res["total_s"])
+    if args.json:
+        print(json.dumps(report, indent=2))
+    else:
+        for k, v in report.items():
+            print(f"{k:42s} {v:.4g}" if isinstance(v, float) else f"{k:42s} {v}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
