@@ -63,8 +63,9 @@ def test_realistic_heave_kernel_fits_within_two_percent_stable_and_passive():
     assert fit.order <= 8
     assert np.all(fit.poles.real < 0)
     dense = np.geomspace(0.02, 30.0, 2000)
-    # passive: Re K >= 0 everywhere (to round-off of the normalised kernel)
-    assert np.min(fit.kernel(dense).real) >= -1e-9 * np.max(np.abs(b))
+    # passive: Re K >= 0 everywhere; enforced on a 400-point log grid, so between its points
+    # a violation of order 1e-7 of max|K| may remain
+    assert np.min(fit.kernel(dense).real) >= -1e-6 * np.max(np.abs(b))
     # the fit reproduces A and B themselves, not only K
     kk = k_from(a, b, omega, a_inf)
     assert np.max(np.abs(fit.damping(omega) - b)) < 0.03 * np.max(np.abs(kk))

@@ -259,8 +259,78 @@ def _enforce_passivity(a, b, c, omega, k_data, dense):
     return res.x * colscale * scale
 
 
-def _fit_order(omega, added_mass, damping, n, w_ref, scale, a_inf_fixed):
-    """One fit of order n. Returns (a, b, c, a_inf, k_used, error)."""
+def _denominator_from_params(theta: np.ndarray, n: int) -> np.ndarray:
+    """Monic Hurwitz polynomial (high first) from (zeta_k, log w_k) pairs (+ log c if n odd)."""
+    den = np.array([1.0])
+    for k in range(n // 2):
+        zeta, w0 = theta[2 * k], np.exp(theta[2 * k + 1])
+        den = np.polymul(den, [1.0, 2.0 * zeta * w0, w0 * w0])
+    if n % 2:
+        den = np.polymul(den, [1.0, np.exp(theta[-1])])
+    return den
+
+
+def _params_from_denominator(den: np.ndarray, n: int, lo: np.ndarray, hi: np.ndarray):
+    """Inverse of _denominator_from_params for a stable den, clipped into the bounds."""
+    roots = np.roots(den)
+    cplx = sorted((z for z in roots if z.imag > 1e-9 * abs(z)), key=lambda z: z.imag)
+    reals = sorted(z.real for z in roots if abs(z.imag) <= 1e-9 * abs(z))
+    theta: list[float] = []
+    for z in cplx:
+        w0 = abs(z)
+        theta += [-z.real / w0, np.log(w0)]
+    while len(reals) >= 2:  # two real poles r1, r2 as one pair with zeta >= 1
+        r1, r2 = reals.pop(), reals.pop()
+        w0 = np.sqrt(r1 * r2)
+        theta += [-(r1 + r2) / (2 * w0), np.log(w0)]
+    if reals:
+        theta += [np.log(-reals[0])]
+    return np.clip(np.array(theta), lo + 1e-12, hi - 1e-12)
+
+
+OVERSHOOT = 1.5  # a fit whose |K| on the dense grid exceeds 1.5 max|K_data| is rejected
+PENALTY = 3.0  # weight of the passivity/overshoot penalties in the refinement
+ZETA_MIN = 0.01  # least damping ratio of a refined radiation pole (no near-undamped ringing)
+
+
+def _refine_stable(den, n, omega, w_ref, project, passive: bool, overshoot: bool = True):
+    """Output-error fit over stable denominators (variable projection, bounded trust region).
+
+    Pole pairs are parametrised by damping ratio zeta in [ZETA_MIN, 50] and natural frequency
+    in [w_min/10, 10 w_max]; a real pole (odd n) in the same band. `project(d)` returns the
+    fit error on the data and the fitted values on the dense grid for the best numerator of
+    denominator d (linear least squares). Penalty residuals (weight PENALTY): any |fit| on
+    the dense grid above the data's maximum (1 in normalised units; `overshoot`), and for
+    diagonal pairs (`passive`) the negative part of Re K, steering the search to passive
+    fits without spurious resonances so that the final passivity enforcement changes little.
+    Returns the refined denominator (highest power first).
+    """
+    wl, wh = np.log(omega[0] / w_ref / 10.0), np.log(omega[-1] / w_ref * 10.0)
+    lo = np.array([ZETA_MIN, wl] * (n // 2) + [wl] * (n % 2))
+    hi = np.array([50.0, wh] * (n // 2) + [wh] * (n % 2))
+    theta0 = _params_from_denominator(den, n, lo, hi)
+
+    def residual(theta):
+        e, kd = project(_denominator_from_params(theta, n))
+        parts = [e.real, e.imag]
+        if overshoot:
+            parts.append(PENALTY * np.maximum(np.abs(kd) - 1.0, 0.0))
+        if passive:
+            parts.append(PENALTY * np.minimum(kd.real, 0.0))
+        return np.concatenate(parts)
+
+    sol = scipy.optimize.least_squares(residual, theta0, bounds=(lo, hi), method="trf",
+                                       max_nfev=60 * n, xtol=1e-10, ftol=1e-12)
+    return _denominator_from_params(sol.x, n)
+
+
+def _fit_order(omega, added_mass, damping, n, w_ref, scale, a_inf_fixed, tol,
+               passive: bool = False):
+    """One fit of order n. Returns (a, b, c, a_inf, k_used, error).
+
+    Levy/SK linear fit, unstable poles reflected, numerator refitted; if the error is still
+    above tol, a bounded output-error refinement over stable denominators (_refine_stable).
+    """
     s = 1j * omega / w_ref
     a_inf = a_inf_fixed
     if a_inf is None:
@@ -272,6 +342,20 @@ def _fit_order(omega, added_mass, damping, n, w_ref, scale, a_inf_fixed):
     _p, q = _sk_fit(s, kn, n, range(1, n))
     den = _stable_denominator(q)
     num = _refit_numerator(s, kn, den, range(1, n))
+    err = _error(np.polyval(num, s) / np.polyval(den, s), kn)
+    if err > tol:
+        s_dense = 1j * _dense_grid(omega) / w_ref
+
+        def project(d):
+            nu = _refit_numerator(s, kn, d, range(1, n))
+            return (np.polyval(nu, s) / np.polyval(d, s) - kn,
+                    np.polyval(nu, s_dense) / np.polyval(d, s_dense))
+
+        den2 = _refine_stable(den, n, omega, w_ref, project, passive)
+        num2 = _refit_numerator(s, kn, den2, range(1, n))
+        err2 = _error(np.polyval(num2, s) / np.polyval(den2, s), kn)
+        if err2 < err:
+            num, den = num2, den2
     a, b, c = _state_space(num, den, w_ref, scale)
     err = _error(_frequency_response(a, b, c, omega), k_used)
     return a, b, c, a_inf, k_used, err
@@ -321,11 +405,15 @@ def fit_kernel(
     best = None
     for n in range(2, max_order + 1):
         try:
-            a, b, c, a_inf_used, k_used, err = _fit_order(w, am, bd, n, w_ref, scale, a_inf)
+            a, b, c, a_inf_used, k_used, err = _fit_order(w, am, bd, n, w_ref, scale, a_inf,
+                                                           tol, diagonal)
         except (np.linalg.LinAlgError, RuntimeError, ValueError):
             continue
         kmax = float(np.max(np.abs(k_used))) or 1.0
-        min_real = float(np.min(_frequency_response(a, b, c, dense).real)) / kmax
+        k_dense = _frequency_response(a, b, c, dense)
+        if np.max(np.abs(k_dense)) > OVERSHOOT * kmax:
+            continue  # a spurious resonance outside the data: reject this order
+        min_real = float(np.min(k_dense.real)) / kmax
         enforced = False
         if diagonal and min_real < 0.0:
             c = _enforce_passivity(a, b, c, w, k_used, dense)
