@@ -187,9 +187,9 @@ def test_csv_missing_and_malformed(tmp_path):
     (tmp_path / "h.toml").write_text(OFFSETS.format(geometry='csv = "nothere.csv"'))
     with pytest.raises(HullFileError, match=r"\[geometry\] csv: file not found: .*nothere.csv"):
         load_hull(tmp_path / "h.toml")
-    (tmp_path / "bad.csv").write_text("x,y,z\n0,1,1\n0,1,oops\n")
+    (tmp_path / "bad.csv").write_text("# offsets\nx,y,z\n0,1,1\n0,1,oops\n")
     (tmp_path / "h.toml").write_text(OFFSETS.format(geometry='csv = "bad.csv"'))
-    with pytest.raises(HullFileError, match=r"row 3: expected three numbers"):
+    with pytest.raises(HullFileError, match=r"bad.csv line 4: expected three numbers"):
         load_hull(tmp_path / "h.toml")
 
 

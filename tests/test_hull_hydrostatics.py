@@ -4,6 +4,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from seakeep_model.hull import Section, load_hull, loads_hull
 from seakeep_model.hull.shapes import (
@@ -258,3 +260,41 @@ def test_gz_free_trim():
     gz_free = book.gz(np.array([0.0, 30.0]), free_trim=True)
     assert gz_free[0] == pytest.approx(0.0, abs=1e-9)
     assert abs(gz_free[1] - book.gz(30.0)) > 1e-4
+
+
+def test_offsets_of_the_wigley_reproduce_kind_wigley(tmp_path):
+    """The same sections written as a CSV offsets file give identical hydrostatics."""
+    wig = load_hull("wigley")
+    rows = ["x,y,z"] + [f"{s.x!r},{float(y)!r},{float(z)!r}" for s in wig.sections
+                        for y, z in zip(s.y, s.z, strict=True)]
+    (tmp_path / "wigley.csv").write_text("\n".join(rows) + "\n")
+    (tmp_path / "w.toml").write_text(
+        '[ship]\nname = "w"\n[geometry]\nkind = "offsets"\ncsv = "wigley.csv"\n'
+        "[mass]\ncog = [0.0, 0.0, 2.0]\ngyradius = [3.5, 25.0, 25.0]\n")
+    off = load_hull(tmp_path / "w.toml")
+    assert (off.length, off.beam, off.draft) == (wig.length, wig.beam, wig.draft)
+    a, b = off.hydrostatics.as_dict(), wig.hydrostatics.as_dict()
+    for key in a:
+        assert a[key] == pytest.approx(b[key], rel=1e-12, abs=1e-9), key  # repr round-trip
+
+
+@settings(max_examples=25, deadline=None)
+@given(L=st.floats(5.0, 300.0), B=st.floats(1.0, 50.0), t_ratio=st.floats(0.05, 0.8),
+       f_ratio=st.floats(0.1, 1.0), kg_ratio=st.floats(0.0, 1.0))
+def test_random_boxes_are_exact(L, B, t_ratio, f_ratio, kg_ratio):
+    """Property: any box barge meets the exact formulas and the wall-sided GZ."""
+    T = t_ratio * B
+    D = T * (1.0 + f_ratio)
+    zg = T - kg_ratio * D  # KG anywhere from the keel to the deck
+    text = (f'[ship]\nname = "b"\n[geometry]\nkind = "box"\nlength = {L!r}\nbeam = {B!r}\n'
+            f"draft = {T!r}\ndepth = {D!r}\nn_stations = 5\n[mass]\ncog = [0.0, 0.0, {zg!r}]\n"
+            "gyradius = [1.0, 1.0, 1.0]\n")
+    hull = loads_hull(text)
+    hs = hull.hydrostatics
+    assert hs.volume == pytest.approx(L * B * T, rel=1e-10)
+    assert hs.bm_t == pytest.approx(B**2 / (12 * T), rel=1e-10)
+    assert hs.gm_t == pytest.approx(T / 2 + B**2 / (12 * T) - (T - zg), rel=1e-9, abs=1e-9)
+    # below deck-edge immersion and bilge emergence: tan(phi) < min(2 f, 2 T) / B
+    phi = 0.9 * math.atan(min(2 * (D - T), 2 * T) / B)
+    exact = math.sin(phi) * (hs.gm_t + hs.bm_t * math.tan(phi) ** 2 / 2)
+    assert hull.gz(math.degrees(phi)) == pytest.approx(exact, rel=1e-7, abs=1e-9 * B)

@@ -300,28 +300,29 @@ def _read_csv(geo: Table, path: Path) -> list[tuple[float, Section]]:
     if not path.is_file():
         geo.fail(f"[geometry] csv: file not found: {path}")
     try:
-        with path.open(newline="", encoding="utf-8") as fh:
-            lines = [ln for ln in fh if ln.strip() and not ln.lstrip().startswith("#")]
+        text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as exc:
         geo.fail(f"[geometry] csv: cannot read {path} ({exc})")
-    reader = csv.reader(lines)
-    header = [h.strip().lower() for h in next(reader, [])]
-    if header != ["x", "y", "z"]:
+    lines = [(n, ln) for n, ln in enumerate(text.splitlines(), start=1)
+             if ln.strip() and not ln.lstrip().startswith("#")]
+    if not lines or [h.strip().lower() for h in next(csv.reader([lines[0][1]]))] != [
+            "x", "y", "z"]:
         geo.fail(f"[geometry] csv: {path.name}: the first line must be the header x,y,z")
     groups: list[tuple[float, list[tuple[float, float]]]] = []
-    for lineno, row in enumerate(reader, start=2):
+    for lineno, line in lines[1:]:
+        row = next(csv.reader([line]))
         try:
             x, y, z = (float(v) for v in row)
         except ValueError:
-            geo.fail(f"[geometry] csv: {path.name} data row {lineno}: expected three numbers "
-                     f"x,y,z, got {','.join(row)!r}")
+            geo.fail(f"[geometry] csv: {path.name} line {lineno}: expected three numbers "
+                     f"x,y,z, got {line.strip()!r}")
         if not all(math.isfinite(v) for v in (x, y, z)):
-            geo.fail(f"[geometry] csv: {path.name} data row {lineno}: non-finite value")
+            geo.fail(f"[geometry] csv: {path.name} line {lineno}: non-finite value")
         if groups and groups[-1][0] == x:
             groups[-1][1].append((y, z))
         else:
             if any(g[0] == x for g in groups):
-                geo.fail(f"[geometry] csv: {path.name} data row {lineno}: station x = {x:g} "
+                geo.fail(f"[geometry] csv: {path.name} line {lineno}: station x = {x:g} "
                          f"appears again after other stations (group rows by station)")
             groups.append((x, [(y, z)]))
     out = []
