@@ -3,10 +3,13 @@
 Tables and keys (SI; body axes x forward, y starboard, z down, origin midship on the
 centreplane in the calm waterplane; angles in degrees only where a key ends in `_deg`):
 
-[ship]        name (str, required), rho (1025.0), g (9.81), depth (water depth, "inf" default)
-[geometry]    kind = "wigley" | "box" | "lewis" | "offsets"
-  wigley, box:  length, beam, draft; depth (moulded, keel to deck; default 1.6 draft);
-                n_stations (21)
+[ship]        name (str, required), rho (1025.0), g (9.81), depth = the WATER depth, m
+              (default inf = deep water; TOML inf or "inf")
+[geometry]    kind = "wigley" | "box" | "lewis" | "offsets"; here depth = the MOULDED depth
+              of the hull, keel to deck, m (sections are closed at the deck for GZ)
+  wigley, box:  length, beam, draft; depth (default 1.6 draft, i.e. a freeboard of 0.6 T:
+                an assumption when the real depth is unknown); n_stations (21, equally
+                spaced from x = -L/2 to L/2); wall-sided above the waterline
   lewis:        as box plus block, midship, waterplane (coefficients on L, B, T); the
                 construction is in hull.shapes
   offsets:      either [[geometry.stations]] tables, each with x and either
@@ -271,10 +274,10 @@ def _inline_stations(geo: Table, moulded_key: float | None) -> list[tuple[float,
         beam, draft, area, t = item
         if moulded < draft:
             t.fail(f"[{t.name}] draft: {draft:g} m exceeds the moulded depth {moulded:g} m")
-        if beam == 0.0 or area == 0.0:
-            if beam != area and (beam == 0.0 or area == 0.0) and beam + area > 0.0:
-                t.fail(f"[{t.name}] area: a section with beam {beam:g} and area {area:g} "
-                       f"cannot exist (both must be zero, or both positive)")
+        if (beam == 0.0) != (area == 0.0):
+            t.fail(f"[{t.name}] area: a section with beam {beam:g} and area {area:g} "
+                   f"cannot exist (both must be zero, or both positive)")
+        if beam == 0.0:  # a zero-width (dry) end section
             out.append((x, Section(x, np.zeros(2), np.array([draft, draft - moulded]))))
             continue
         try:
