@@ -170,3 +170,20 @@ def test_elevation_at_speed_uses_encounter_frequency(fmus, db):
     res = run(fmus[2], stop=20.0, start={"wave.amplitude": 2.0, "wave.omega": w,
                                          "wave.heading": mu, "ship.speed": u})
     assert np.max(abs(res["wave.elevation"] - 2.0 * np.cos(we * res["time"]))) < 1e-9
+
+
+def test_fmu_equals_python_time_domain_simulator(fmus, model):
+    """The FMU (C: sk_waves, sk_excitation, SDIRK2) and seakeep_model.motion.timedomain
+    (numpy/CasADi, the same scheme) in the same irregular sea at the same 0.05 s step agree
+    to rounding: 1e-12 of the motion range (measured ~2e-15; summation order differs)."""
+    from seakeep_model.motion.timedomain import simulate
+    from seakeep_model.waves import synthesize_components
+
+    comps = synthesize_components(spectrum="jonswap", hs=4.0, tp=9.0, gamma=3.3,
+                                  direction_deg=150.0, spreading=0.0, n=60, seed=7)
+    py = simulate(model, 30.0, 0.05, waves=comps)
+    fm = run(fmus[2], stop=30.0, step=0.05, start=IRREGULAR)
+    assert np.allclose(fm["time"], py["time"].values)
+    for name in ("motion.heave", "motion.roll", "motion.pitch", "motion.sway"):
+        ref = py[name].values
+        assert np.max(abs(fm[name] - ref)) < 1e-12 * np.ptp(ref), name
