@@ -298,3 +298,25 @@ def test_random_boxes_are_exact(L, B, t_ratio, f_ratio, kg_ratio):
     phi = 0.9 * math.atan(min(2 * (D - T), 2 * T) / B)
     exact = math.sin(phi) * (hs.gm_t + hs.bm_t * math.tan(phi) ** 2 / 2)
     assert hull.gz(math.degrees(phi)) == pytest.approx(exact, rel=1e-7, abs=1e-9 * B)
+
+
+def test_section_curves():
+    """Box sections: area = B (T + h) exactly until the deck (then closed); centroid at half
+    the local draft; and for the Wigley dV/dh at h = 0 is the waterplane area."""
+    box = load_hull("box")
+    h = np.array([-3.5, -1.0, 0.0, 1.0, 3.0, 4.0])  # dry below -3, deck under at +3
+    c = box.section_curves(h)
+    local = np.clip(3.0 + h, 0.0, 6.0)
+    np.testing.assert_allclose(c.area[5], 12.0 * local, rtol=1e-12)
+    np.testing.assert_allclose(c.centroid_depth[5][1:5], local[1:5] / 2, rtol=1e-12)
+    # beam 0 where the waterline misses the section (dry; deck under water)
+    np.testing.assert_allclose(c.beam[5], [0, 12, 12, 12, 12, 0], rtol=1e-12)
+    from seakeep_model.hull.hydrostatics import integrate
+
+    wig = load_hull("wigley")
+    dh = 1e-3
+    c = wig.section_curves(np.array([-dh, dh]))
+    dv = integrate(c.area[:, 1] - c.area[:, 0], c.x) / (2 * dh)
+    # wall-sided above z = 0; below, the sampled curve's last chord leans in by O(dz^2):
+    # 1.6e-6 relative here
+    assert dv == pytest.approx(wig.hydrostatics.waterplane_area, rel=1e-5)

@@ -165,6 +165,35 @@ def compute_hydrostatics(sections: Sequence[Section], rho: float, g: float, mass
     )
 
 
+@dataclass(frozen=True)
+class SectionCurves:
+    """Sectional properties against the local immersion h (for large-amplitude motions).
+
+    x: (S,) stations, m; immersion: (N,) h, m (+ deeper: the local waterline at z = -h);
+    beam, area: (S, N) waterline beam (m) and immersed area (m^2) at that waterline;
+    centroid_depth: (S, N) depth of the area's centroid below that waterline, m.
+    Above the deck the section is closed (area stays at the full section).
+    """
+
+    x: np.ndarray
+    immersion: np.ndarray
+    beam: np.ndarray
+    area: np.ndarray
+    centroid_depth: np.ndarray
+
+
+def section_curves(sections: Sequence[Section], immersion: np.ndarray) -> SectionCurves:
+    """SectionCurves of the sections at each immersion h (m, + deeper)."""
+    h = np.asarray(immersion, dtype=float).ravel()
+    shape = (len(sections), h.size)
+    beam, area, depth = np.zeros(shape), np.zeros(shape), np.zeros(shape)
+    for i, s in enumerate(sections):
+        for j, hj in enumerate(h):
+            wet = s.submerged(-hj)
+            beam[i, j], area[i, j], depth[i, j] = wet.beam, wet.area, wet.centroid_depth
+    return SectionCurves(np.array([s.x for s in sections]), h, beam, area, depth)
+
+
 class _PolygonSet:
     """All full sections as one vertex array, for vectorised clipping at a heeled waterline."""
 

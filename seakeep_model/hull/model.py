@@ -8,7 +8,13 @@ from functools import cached_property
 
 import numpy as np
 
-from seakeep_model.hull.hydrostatics import Hydrostatics, compute_hydrostatics, gz_curve
+from seakeep_model.hull.hydrostatics import (
+    Hydrostatics,
+    SectionCurves,
+    compute_hydrostatics,
+    gz_curve,
+    section_curves,
+)
 from seakeep_model.hull.mass import MassProperties
 from seakeep_model.hull.section import Section
 from seakeep_model.hull.tables import Frequencies, LiftingSurface, RollDamping, Speeds
@@ -88,6 +94,11 @@ class Hull:
         (see hull.hydrostatics.gz_curve)."""
         return gz_curve(self.sections, self.hydrostatics.volume, self.cog, heel_deg,
                         free_trim=free_trim)
+
+    def section_curves(self, immersion: np.ndarray) -> SectionCurves:
+        """Beam, area and centroid of every section at local immersions h (m, + deeper;
+        waterline at z = -h): tables for large-amplitude heave-pitch and bow emergence."""
+        return section_curves(self.sections, immersion)
 
     def __repr__(self) -> str:
         return (f"Hull({self.name!r}, kind={self.kind!r}, L={self.length:.4g} m, "
