@@ -12,7 +12,8 @@ gyration, ballasting, virtual roll gyradius), periods (fallback natural periods)
 
 from seakeep_model.errors import HullFileError
 from seakeep_model.hull.hullfile import builtin_names, load_hull, loads_hull, parse_hull
-from seakeep_model.hull.hydrostatics import Hydrostatics
+from seakeep_model.hull.hydrostatics import Hydrostatics, SectionCurves
+from seakeep_model.hull.mass import MassProperties, Weight
 from seakeep_model.hull.model import Hull
 from seakeep_model.hull.section import Section
 from seakeep_model.hull.tables import (
@@ -30,9 +31,12 @@ __all__ = [
     "HullFileError",
     "Hydrostatics",
     "LiftingSurface",
+    "MassProperties",
     "RollDamping",
     "Section",
+    "SectionCurves",
     "Speeds",
+    "Weight",
     "builtin_names",
     "load_hull",
     "loads_hull",
