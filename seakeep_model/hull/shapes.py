@@ -15,6 +15,10 @@ the section is the conformal image of a half circle,
 with H0 = B/(2T) = (1 + a1 + a3)/(1 - a1 + a3) and sectional area coefficient
 sigma = S/(B T) = (pi/4) (1 - a1^2 - 3 a3^2)/((1 + a3)^2 - a1^2). Conventional (not
 re-entrant) forms exist for sigma_min(H0) < sigma < sigma_max(H0) (`lewis_sigma_range`).
+Full forms (a3 < -(1 - a1)/9, e.g. sigma > ~0.98 at B/T ~ 2) dip below the keel depth off
+the centreline (by 1-3 % of T); such bottoms are capped flat at z = T and the Lewis sigma is
+raised until the capped section has the requested area, so every section built here has
+exactly the requested beam, draft and area (`lewis_points`).
 
 Parametric Lewis hull (geometry kind "lewis"), fore-aft symmetric, xi = 2x/L in [-1, 1]:
 
