@@ -237,3 +237,31 @@ def test_garbage_toml_gives_hull_file_error(text):
         loads_hull(text, source="fuzz")
     except HullFileError:
         pass
+
+
+LEWIS = MINIMAL.replace('kind = "wigley"', 'kind = "lewis"\nblock = 0.6\nmidship = 0.98\n'
+                        'waterplane = 0.75')
+
+
+@pytest.mark.parametrize("edit, pattern", [
+    (("block = 0.6", "block = 0.99"), r"block: must be less than midship"),
+    (("waterplane = 0.75", "waterplane = 1.0"), r"waterplane: must be < 1"),
+    (("midship = 0.98", ""), r"\[geometry\] midship: missing"),
+])
+def test_lewis_validation(edit, pattern):
+    assert re.search(pattern, _error(LEWIS.replace(*edit)))
+
+
+@pytest.mark.parametrize("table, pattern", [
+    ("[roll_damping]\nextinction_a = 0.3\nfraction_of_critical = 0.05", r"not both"),
+    ("[roll_damping]\nextinction_b = 0.01", r"extinction_a: missing"),
+    ("[roll_damping]\nfraction_of_critical = 1.0", r"must be < 1"),
+    ("[roll_damping]\n", r"\[roll_damping\]: empty"),
+    ("[fins]\narea = 1.0\nlift_slope = 3.0\nposition = [0, 1, 2]\nmax_angle = 0.4",
+     r'max_angle: unknown key \(did you mean "max_angle_deg"\?\)'),
+    ("[speeds]\nvalues = [5.0, 2.0]", r"\[speeds\] values: values must increase"),
+    ("[frequencies]\nomega = [0.0, 1.0]", r"frequencies must be > 0"),
+    ("[points]\nbow = [1.0, 2.0]", r"\[points\] bow: expected 3 numbers"),
+])
+def test_optional_table_validation(table, pattern):
+    assert re.search(pattern, _error(MINIMAL + table))
