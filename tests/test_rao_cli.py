@@ -23,6 +23,11 @@ def test_json_contract_and_long_wave_values(capsys):
     assert abs(heave["amplitude"][0] - 1.0) < 1e-2
     assert abs(abs(heave["phase_deg"][0]) - 180.0) < 1.0
     np.testing.assert_allclose(data["omega_e"], data["omega"])  # zero speed
+    # the hull's [points]: in long waves the bow rides the wave, relative motion ~ 0
+    bow = data["points"]["bow"]
+    assert bow["position"] == [50.0, 0.0, -3.75]
+    assert abs(bow["vertical_amplitude"][0] - 1.0) < 1e-2
+    assert bow["relative_motion_amplitude"][0] < 1e-2
 
 
 def test_csv_and_plots(tmp_path, capsys):

@@ -141,3 +141,33 @@ def test_netcdf_round_trip_keeps_complex_values(wigley, tmp_path):
     np.testing.assert_array_equal(back["rao"].values, ds["rao"].values)
     np.testing.assert_array_equal(back["omega_e"].values, ds["omega_e"].values)
     assert list(back["dof"].values) == list(ds["dof"].values)
+
+
+def test_exciting_forces_of_the_methods_differ_only_in_pitch_and_yaw(wigley):
+    from seakeep_model.strip.model import strip_model
+    osm = strip_model(wigley.ship, "osm", "osm", roll_damping=None)
+    w, mu, u = np.linspace(0.3, 1.5, 5), np.array([120.0, 150.0]), np.array([0.0, 6.0])
+    fo, _ = osm.excitation(w, mu, u)
+    fs, _ = wigley.excitation(w, mu, u)
+    # Tasai section 3.4 / STF: only the yaw (and, longitudinally, pitch) moment gets the
+    # extra U/(i we) int b v term; all others identical; nothing differs at zero speed
+    same = [0, 1, 2, 3]
+    np.testing.assert_allclose(fo[..., same], fs[..., same], rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(fo[0], fs[0], rtol=1e-12, atol=1e-9)
+    for dof in (4, 5):
+        assert np.max(np.abs(fo[1, ..., dof] - fs[1, ..., dof])) > 1e-3 * np.max(
+            np.abs(fs[1, ..., dof]))
+
+
+def test_point_motion_is_rigid_body_kinematics(wigley):
+    ds = solve_rao(wigley, [0.5, 0.9], [150.0], [4.0])
+    p = np.array([45.0, 3.0, -4.0])
+    pm = point_motion(ds, p)
+    r = ds["rao"].values
+    heave, roll, pitch = r[..., 2], r[..., 3], r[..., 4]
+    # z (down) of a body point: heave + roll * y - pitch * x  (small rotations)
+    np.testing.assert_allclose(pm["displacement"].values[..., 2],
+                               heave + roll * p[1] - pitch * p[0], rtol=1e-12)
+    we = ds["omega_e"].values
+    np.testing.assert_allclose(pm["acceleration"].values[..., 2],
+                               -(we**2) * pm["displacement"].values[..., 2], rtol=1e-12)

@@ -5,8 +5,14 @@ JSON contract (--json):
      "omega": [rad/s], "omega_e": [rad/s], "k": [rad/m],
      "dofs": {"surge"|"sway"|"heave"|"roll"|"pitch"|"yaw":
               {"amplitude": [...], "phase_deg": [...]}},
+     "points": {name: {"position": [x, y, z], "vertical_amplitude": [m/m],
+                       "vertical_phase_deg": [...], "vertical_acceleration": [m/s2 per m],
+                       "relative_motion_amplitude": [m/m], "relative_motion_phase_deg": [...],
+                       "relative_velocity_amplitude": [m/s per m]}},   (the hull's [points])
      "units": {"omega": "rad/s", ..., "surge": "m/m", "roll": "rad/m", ...},
      "convention": str}
+Point motions are body-axis z (down); the relative motion is zeta_local + z_point, positive
+when the point goes under water (the ship's own waves are not included).
 Amplitudes per unit wave amplitude (m/m, rad/m); phases are leads over the wave elevation
 at the origin in degrees, (-180, 180]; heave positive down, roll starboard-down, pitch
 bow-up, yaw bow-to-starboard; heading mu = 180 head seas, 90 waves towards starboard.
@@ -68,7 +74,7 @@ def rao_summary(hull_name: str, speed: float, heading: float, omega=None,
     from seakeep_model.errors import SeakeepError
     from seakeep_model.hull import load_hull
     from seakeep_model.strip.build import rao_table
-    from seakeep_model.strip.rao import DOF_UNITS, amplitude_phase
+    from seakeep_model.strip.rao import DOF_UNITS, amplitude_phase, point_motion
 
     if not math.isfinite(speed) or speed < 0:
         raise SeakeepError(f"--speed {speed}: must be a finite speed >= 0 m/s")
@@ -79,7 +85,22 @@ def rao_summary(hull_name: str, speed: float, heading: float, omega=None,
                    wave_amplitude=wave_amplitude)
     amp, ph = amplitude_phase(ds["rao"].isel(speed=0, heading=0))
     units = {"omega": "rad/s", "omega_e": "rad/s", "k": "rad/m", "speed": "m/s",
-             "heading_deg": "deg", "phase_deg": "deg", **DOF_UNITS}
+             "heading_deg": "deg", "phase_deg": "deg", "position": "m",
+             "vertical_amplitude": "m/m", "vertical_acceleration": "m/s2/m",
+             "relative_motion_amplitude": "m/m", "relative_velocity_amplitude": "m/s/m",
+             **DOF_UNITS}
+    points = {}
+    for name, pos in (getattr(hull, "points", None) or {}).items():
+        pm = point_motion(ds, pos).isel(speed=0, heading=0)
+        za, zp = amplitude_phase(pm["displacement"].sel(axis="z"))
+        ra, rp = amplitude_phase(pm["relative_motion"])
+        points[name] = {
+            "position": [float(v) for v in pos],
+            "vertical_amplitude": za.values, "vertical_phase_deg": zp.values,
+            "vertical_acceleration": abs(pm["acceleration"].sel(axis="z")).values,
+            "relative_motion_amplitude": ra.values, "relative_motion_phase_deg": rp.values,
+            "relative_velocity_amplitude": abs(pm["relative_velocity"]).values,
+        }
     return {
         "hull": hull.name, "method": method, "speed": float(speed),
         "heading_deg": float(heading),
@@ -87,6 +108,7 @@ def rao_summary(hull_name: str, speed: float, heading: float, omega=None,
         "k": ds["k"].values,
         "dofs": {d: {"amplitude": amp.sel(dof=d).values, "phase_deg": ph.sel(dof=d).values}
                  for d in DOFS},
+        "points": points,
         "units": units,
         "convention": ds.attrs["convention"],
     }

@@ -35,16 +35,10 @@ from seakeep_model.strip.ship import StripShip, station_weights
 
 
 def wave_number(omega: np.ndarray, g: float, depth: float = np.inf) -> np.ndarray:
-    """Wave number k (rad/m) from w^2 = g k tanh(k h); deep water if depth is inf."""
-    w = np.asarray(omega, dtype=float)
-    k = w**2 / g
-    if np.isfinite(depth):
-        for _ in range(60):  # Newton on f(k) = g k tanh(kh) - w^2, from the deep-water guess
-            th = np.tanh(k * depth)
-            f = g * k * th - w**2
-            df = g * th + g * k * depth * (1.0 - th**2)
-            k = k - f / df
-    return k
+    """Wave number k (rad/m): seakeep_model.waves.wave_number (w^2 = g k tanh(k h))."""
+    from seakeep_model.waves.dispersion import wave_number as _k
+
+    return _k(omega, depth=depth, g=g)
 
 
 def froude_krylov_sections(ship: StripShip, k: np.ndarray, sin_mu: np.ndarray,
