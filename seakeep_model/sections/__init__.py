@@ -20,7 +20,10 @@ centreplane). The hydrodynamic force on the section is F_i = -a_ij x_j'' - b_ij 
 
 method: "lewis" (Lewis form fitted to B, T, sigma = A/(B T); Ursell-Tasai multipoles),
 "frank" (close-fit pulsating sources on the offsets, irregular frequencies removed by a
-waterline lid), "auto" (Lewis where the fit is admissible, Frank otherwise). The method used
+waterline lid), "auto" (Lewis where the fit is admissible AND, when offsets are given, the
+Lewis contour lies within lewis_tolerance x max(B/2, T) of them, default 5 %; Frank
+otherwise: a box section (8 % off its Lewis form) gets Frank, Wigley sections (<= 4 %)
+Lewis; the Lewis roll coefficients of a box are 25-300 % off). The method used
 per section is recorded in coef.method ("lewis", "frank" or "dry"); dry sections (beam, draft
 or area 0) give zero coefficients.
 """
@@ -35,7 +38,14 @@ from typing import Any
 import numpy as np
 
 from ..errors import SeakeepError
-from .lewis import LewisFit, fit_lewis, heave_added_mass_inf, roll_added_inertia_inf
+from .frank import solve_frank, solve_frank_infinite, wetted_contour
+from .lewis import (
+    LewisFit,
+    fit_lewis,
+    heave_added_mass_inf,
+    lewis_deviation,
+    roll_added_inertia_inf,
+)
 from .multipole import solve_lewis, solve_lewis_infinite
 
 __all__ = ["SectionCoefficients", "compute_sections", "fit_lewis", "LewisFit"]
@@ -66,6 +76,7 @@ class SectionCoefficients:
     heave_wave_ratio: np.ndarray  # (S, W) radiated wave amplitude / heave amplitude
     sway_wave_ratio: np.ndarray   # (S, W) radiated wave amplitude / sway amplitude
     lewis: tuple[LewisFit | None, ...]  # (S,) the Lewis fit tried (None for dry sections)
+    lewis_deviation: np.ndarray   # (S,) Lewis contour vs offsets / max(B/2, T) (nan: n/a)
 
 
 def _check_omega(omega: Any) -> np.ndarray:
@@ -110,7 +121,8 @@ def _offsets(i: int, sec: Any) -> tuple[np.ndarray, np.ndarray] | None:
 
 
 def compute_sections(sections: Sequence[Any], omega: Any, rho: float = 1025.0,
-                     g: float = 9.81, method: str = "auto") -> SectionCoefficients:
+                     g: float = 9.81, method: str = "auto",
+                     lewis_tolerance: float = 0.05) -> SectionCoefficients:
     """Added mass and damping of each section at each frequency (see module docstring).
 
     sections: hull.Section objects (or anything with beam, draft, area and, for the
@@ -132,6 +144,8 @@ def compute_sections(sections: Sequence[Any], omega: Any, rho: float = 1025.0,
     inf = {k: np.zeros(ns) for k in ("a33_inf", "a22_inf", "a44_inf", "a24_inf")}
     used: list[str] = []
     fits: list[LewisFit | None] = []
+    done: dict[tuple, int] = {}      # identical sections (parallel middle body) solved once
+    deviation = np.full(ns, np.nan)
     for i, sec in enumerate(secs):
         beam, draft, area = _section_numbers(i, sec)
         offsets = _offsets(i, sec)
@@ -141,20 +155,37 @@ def compute_sections(sections: Sequence[Any], omega: Any, rho: float = 1025.0,
             continue
         fit = fit_lewis(beam, draft, area / (beam * draft))
         fits.append(fit)
+        wetted = None
+        if offsets is not None and method != "lewis":
+            wetted = wetted_contour(*offsets, index=i)
+            if fit.valid:
+                deviation[i] = lewis_deviation(fit, *wetted)
         choice = method
         if method == "auto":
-            choice = "lewis" if fit.valid or offsets is None else "frank"
+            good = fit.valid and not deviation[i] > lewis_tolerance
+            choice = "lewis" if good or wetted is None else "frank"
+        key = (choice, beam, draft, area) + (
+            (wetted[0].tobytes(), wetted[1].tobytes())
+            if choice == "frank" and wetted is not None else ())
+        if key in done:
+            j = done[key]
+            for arr in (*out.values(), *inf.values()):
+                arr[i] = arr[j]
+            used.append(choice)
+            continue
+        done[key] = i
         if choice == "lewis":
             if not fit.valid:
                 raise SeakeepError(f"section {i}: {fit.reason}; use method 'frank' or 'auto' "
                                    "with offsets")
             _fill_lewis(i, fit, w, rho, g, out, inf)
         else:
-            if offsets is None:
+            if wetted is None:
                 raise SeakeepError(f"section {i}: the close-fit method needs offsets y, z")
-            _fill_frank(i, offsets, w, rho, g, out, inf)
+            _fill_frank(i, wetted, w, rho, g, out, inf)
         used.append(choice)
-    return SectionCoefficients(omega=w, method=tuple(used), lewis=tuple(fits), **out, **inf)
+    return SectionCoefficients(omega=w, method=tuple(used), lewis=tuple(fits),
+                               lewis_deviation=deviation, **out, **inf)
 
 
 def _levers(out: dict[str, np.ndarray], i: int) -> None:
@@ -183,11 +214,9 @@ def _fill_lewis(i: int, fit: LewisFit, w: np.ndarray, rho: float, g: float,
     inf["a24_inf"][i] = -lim.a42
 
 
-def _fill_frank(i: int, offsets: tuple[np.ndarray, np.ndarray], w: np.ndarray, rho: float,
+def _fill_frank(i: int, wetted: tuple[np.ndarray, np.ndarray], w: np.ndarray, rho: float,
                 g: float, out: dict[str, np.ndarray], inf: dict[str, np.ndarray]) -> None:
-    from .frank import solve_frank, solve_frank_infinite, wetted_contour
-
-    y, z = wetted_contour(*offsets, index=i)
+    y, z = wetted
     r = solve_frank(y, z, w, rho, g)
     for k in ("a33", "b33", "a22", "b22", "a44", "b44", "heave_wave_ratio",
               "sway_wave_ratio"):

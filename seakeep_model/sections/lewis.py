@@ -149,7 +149,7 @@ def fit_lewis(beam: float, draft: float, sigma: float) -> LewisFit:
         return refuse(
             f"re-entrant Lewis form (B/2T = {h:.4f}, sigma = {sigma:.4f}): the contour "
             "rises above the waterline", a1, a3, m)
-    if _segments_intersect(y, z):
+    if _segments_intersect(y[::6], z[::6]):     # 121 points: O(n^2) pair test
         return refuse(
             f"Lewis contour intersects itself (B/2T = {h:.4f}, sigma = {sigma:.4f})",
             a1, a3, m)
@@ -170,3 +170,17 @@ def roll_added_inertia_inf(fit: LewisFit, rho: float) -> float:
     """a44 about O1 at omega -> inf, kg m^2/m (rigid double-body rotation)."""
     a1, a3 = fit.a1, fit.a3
     return rho * math.pi * fit.scale**4 * (a1**2 * (1.0 + a3) ** 2 + 2.0 * a3**2)
+
+
+def lewis_deviation(fit: LewisFit, y: np.ndarray, z: np.ndarray, n: int = 200) -> float:
+    """Largest distance between the Lewis contour and the polyline (y, z) (keel on the
+    centreplane -> waterline), both ways, over max(B/2, T): how well the form fits."""
+    seg = np.hypot(np.diff(y), np.diff(z))
+    s = np.concatenate([[0.0], np.cumsum(seg)])
+    t = np.linspace(0.0, s[-1], n)
+    p = np.interp(t, s, z) + 1j * np.interp(t, s, y)
+    ly, lz = fit.contour(np.linspace(0.0, 0.5 * math.pi, n))
+    q = lz + 1j * ly
+    d = np.abs(p[:, None] - q[None, :])
+    return float(max(d.min(axis=1).max(), d.min(axis=0).max()) / max(0.5 * fit.beam,
+                                                                      fit.draft))
