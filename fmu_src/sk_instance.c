@@ -467,7 +467,9 @@ int sk_do_step(sk_instance *s, double t, double h)
     if (!isfinite(t) || fabs(t - s->time) > 1e-9 * (1.0 + fabs(s->time)))
         return error(s, "fmiDoStep: currentCommunicationPoint %.17g s is not the FMU's time "
                      "%.17g s", t, s->time);
-    n = (long)ceil(h / max_step * (1.0 - 1e-12));
+    /* substeps: h / max_step rounded up, with a slack of 1e-6 so that a step that exceeds
+     * max_step only by the rounding of t_next - t (importers at large t) is not split */
+    n = (long)ceil(h / max_step * (1.0 - 1e-6));
     if (n < 1) n = 1;
     if (n > 100000000L)
         return error(s, "fmiDoStep: step %g s needs %ld substeps of 'solver.max_step' %g s", h, n,

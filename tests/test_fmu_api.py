@@ -258,3 +258,25 @@ def test_c_driver_under_address_and_undefined_sanitizers(built, tmp_path):
     res = subprocess.run([str(exe), "check"], capture_output=True, text=True, timeout=60)
     assert res.returncode == 0, res.stdout + res.stderr
     assert "0 failures" in res.stdout and "runtime error" not in res.stderr
+
+
+def test_rounded_step_sizes_are_not_split(built):
+    """An importer at t = 1e4 s passes h = t_{i+1} - t_i, which differs from 0.05 by rounding
+    (~1e-12 relative); such steps must not be split into two substeps. Free heave decay is
+    time-invariant, so it must match the run from t = 0 to 1e-9 of its range (the old
+    behaviour, splitting, differed by the SDIRK2 error, ~1e-5)."""
+    def decay(t0):
+        f = Fmu2(built)
+        f.fmu.setupExperiment(startTime=t0)
+        f.fmu.enterInitializationMode()
+        f.fmu.setReal([f.vr["state.motion.heave"]], [0.5])
+        f.fmu.exitInitializationMode()
+        out = []
+        for i in range(200):
+            a, b = t0 + i * 0.05, t0 + (i + 1) * 0.05
+            f.fmu.doStep(a, b - a)
+            out.append(f.get("motion.heave"))
+        return np.array(out)[:, 0]
+
+    ref, late = decay(0.0), decay(1.0e4)
+    assert np.max(abs(late - ref)) < 1e-9 * np.ptp(ref)
