@@ -1,0 +1,267 @@
+"""Transfer functions of the linearised ship: wave -> motion RAOs, actuator -> motion,
+magnification factors, static gains with free rigid-body modes, roll-rate fin feedback.
+
+Wave -> motion. The excitation inputs `excitation.*` carry the wave force; the runtime fills
+them from the complex excitation table X(w, mu, U) (force per unit wave amplitude, phase a lead
+over the wave elevation at the origin). For a regular wave of frequency w the force oscillates
+at the encounter frequency we = w - k U cos mu, so the motion RAO is
+
+    rao(w) = H_exc->motion(i we) X(w, mu, U),        x(t) = Re{rao za e^{i we t}},
+
+H(s) = C (sI - A)^-1 B + D of the linear model (actuators fixed). With the table's own grid
+frequencies no interpolation enters; between them X is interpolated as the runtime does
+(seakeep_model.motion.excitation.ExcitationTable.interpolate). A negative we (fast following
+seas) uses H(i we) = conj(H(-i we)), consistent with the e^{i we t} convention.
+
+Magnification factor (book eq. 4.8a generalised): |response| / |static response to the same
+force amplitude|; for a DOF j with restoring C_jj and force X_j the static amplitude is
+|X_j| / C_jj; for an actuator the static response is the DC gain.
+
+Static (DC) gain with free modes: surge, sway and yaw have no restoring, so A is singular and
+(-A)^-1 does not exist; the steady response y = C x + D u with A x + B u = 0 is still unique
+when the outputs do not see the null space of A (e.g. roll under a fin moment, whose sway and
+yaw drift are free). `static_gain` solves it by least squares and checks both conditions.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import control
+import numpy as np
+import scipy.linalg
+
+from seakeep_model.analysis.linearize import LinearModel, label
+from seakeep_model.errors import SeakeepError
+from seakeep_model.strip.database import DOF_NAMES
+from seakeep_model.strip.excitation import wave_number
+
+EXCITATION_INPUTS = ("excitation.force.x", "excitation.force.y", "excitation.force.z",
+                     "excitation.moment.k", "excitation.moment.m", "excitation.moment.n")
+MOTION_OUTPUTS = tuple(f"motion.{d}" for d in DOF_NAMES)
+
+
+def frequency_response(lin: LinearModel, inputs: Sequence[str], outputs: Sequence[str],
+                       omega) -> np.ndarray:
+    """H(i w) (W, ny, nu) complex from the named inputs to the named outputs at real
+    frequencies omega (rad/s, any sign; w = 0 needs a regular A)."""
+    w = np.atleast_1d(np.asarray(omega, dtype=float))
+    iu = [lin.input_index(n) for n in inputs]
+    iy = [lin.output_index(n) for n in outputs]
+    a = np.asarray(lin.sys.A)
+    b = np.asarray(lin.sys.B)[:, iu]
+    c = np.asarray(lin.sys.C)[iy, :]
+    d = np.asarray(lin.sys.D)[np.ix_(iy, iu)]
+    # one Hessenberg reduction, then a cheap solve per frequency
+    hess, q = scipy.linalg.hessenberg(a, calc_q=True)
+    bq = q.T @ b
+    cq = c @ q
+    eye = np.eye(a.shape[0])
+    out = np.empty((len(w), len(iy), len(iu)), dtype=complex)
+    for k, wk in enumerate(w):
+        out[k] = cq @ np.linalg.solve(1j * wk * eye - hess, bq) + d
+    return out
+
+
+def encounter(omega, heading_deg: float, speed: float, g: float = 9.81,
+              depth: float = math.inf) -> np.ndarray:
+    """we = w - k U cos mu (rad/s), k from the dispersion relation."""
+    w = np.asarray(omega, dtype=float)
+    k = wave_number(w, g, depth)
+    return w - k * speed * math.cos(math.radians(heading_deg))
+
+
+def wave_rao(lin: LinearModel, omega, heading_deg: float | None = None, g: float = 9.81,
+             depth: float = math.inf, outputs: Sequence[str] = MOTION_OUTPUTS
+             ) -> tuple[np.ndarray, np.ndarray]:
+    """(rao (W, len(outputs)) complex per unit wave amplitude, we (W,)) of the linear model in
+    regular waves of frequencies omega (rad/s) at heading mu (deg; default the operating
+    point's) and the operating point's speed. m/m for translations, rad/m for rotations."""
+    mu = lin.point.heading_deg if heading_deg is None else float(heading_deg)
+    w = np.atleast_1d(np.asarray(omega, dtype=float))
+    speed = lin.point.speed
+    we = encounter(w, mu, speed, g, depth)
+    x = lin.model.excitation.interpolate(w, np.full(len(w), mu), speed)      # (W, 6)
+    h = frequency_response(lin, EXCITATION_INPUTS, outputs, we)               # (W, ny, 6)
+    return np.einsum("wij,wj->wi", h, x), we
+
+
+def wave_force(lin: LinearModel, omega, heading_deg: float | None = None) -> np.ndarray:
+    """X(w, mu, U) (W, 6) complex excitation per unit wave amplitude of the model's table."""
+    mu = lin.point.heading_deg if heading_deg is None else float(heading_deg)
+    w = np.atleast_1d(np.asarray(omega, dtype=float))
+    return lin.model.excitation.interpolate(w, np.full(len(w), mu), lin.point.speed)
+
+
+def restoring_diagonal(lin: LinearModel) -> np.ndarray:
+    """(6,) C_jj(U) of the linear model (N/m, N m/rad): -(M + A_inf) times d nu'/d eta."""
+    pos = [lin.states.index(f"motion.{d}") for d in DOF_NAMES]
+    vel = [lin.states.index(f"velocity.{d}") for d in DOF_NAMES]
+    ext = [lin.input_index(f"force.external.{n}") for n in "xyzkmn"]
+    a = np.asarray(lin.sys.A)
+    minv = np.asarray(lin.sys.B)[np.ix_(vel, ext)]
+    c = -np.linalg.solve(minv, a[np.ix_(vel, pos)])
+    return np.diag(c).copy()
+
+
+def wave_magnification(lin: LinearModel, omega, heading_deg: float | None = None, g=9.81,
+                       depth=math.inf) -> np.ndarray:
+    """(W, 6) |rao_j| C_jj / |X_j|: the motion over its static value under the same force
+    amplitude (nan where C_jj <= 0 or X_j = 0)."""
+    rao, _ = wave_rao(lin, omega, heading_deg, g, depth)
+    x = wave_force(lin, omega, heading_deg)
+    c = restoring_diagonal(lin)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        out = np.abs(rao) * c[None, :] / np.abs(x)
+    out[:, c <= 0] = np.nan
+    return np.where(np.abs(x) > 0, out, np.nan)
+
+
+def static_gain(lin: LinearModel, inputs: Sequence[str], outputs: Sequence[str],
+                rtol: float = 1e-9) -> np.ndarray:
+    """DC gain (ny, nu) with A possibly singular (free rigid-body modes): y = C x + D u with
+    A x = -B u. Raises SeakeepError if the steady state does not exist (B u not in the range
+    of A) or the outputs are not unique (they see a free mode)."""
+    iu = [lin.input_index(n) for n in inputs]
+    iy = [lin.output_index(n) for n in outputs]
+    a = np.asarray(lin.sys.A)
+    b = np.asarray(lin.sys.B)[:, iu]
+    c = np.asarray(lin.sys.C)[iy, :]
+    d = np.asarray(lin.sys.D)[np.ix_(iy, iu)]
+    x, *_ = np.linalg.lstsq(a, -b, rcond=None)
+    resid = np.linalg.norm(a @ x + b) / max(np.linalg.norm(b), 1e-300)
+    if resid > rtol * max(1.0, np.linalg.cond(a) * 1e-6):
+        raise SeakeepError(f"static gain {list(inputs)} -> {list(outputs)}: no steady state "
+                           f"(the input drives a free rigid-body mode; residual {resid:.2g})")
+    null = scipy.linalg.null_space(a, rcond=1e-12)
+    if null.size:
+        seen = np.linalg.norm(c @ null) / max(np.linalg.norm(c), 1e-300)
+        if seen > 1e-7:
+            raise SeakeepError(f"static gain -> {list(outputs)}: not unique, the outputs see a "
+                               "free rigid-body mode (surge, sway or yaw position)")
+    return c @ x + d
+
+
+def siso(lin: LinearModel, inp: str, out: str) -> control.StateSpace:
+    """The single-input single-output StateSpace inp -> out (python-control labels)."""
+    return lin.subsystem([inp], [out])
+
+
+def roll_rate_feedback(lin: LinearModel, derivative_time: float = 0.0) -> control.StateSpace:
+    """Open loop L(s) = (1 + T_d s) G(s) with G = fin.angle -> velocity.roll, for the fin law
+    fin.angle = -K (p + T_d p') (negative feedback of a PD controller on the roll rate p; T_d
+    s): root_locus over K >= 0 gives the closed-loop poles."""
+    g = siso(lin, "fin.angle", "velocity.roll")
+    if derivative_time < 0 or not math.isfinite(derivative_time):
+        raise SeakeepError(f"derivative time {derivative_time}: must be finite and >= 0 s")
+    if derivative_time == 0.0:
+        return g
+    # (1 + T s) G(s) for strictly proper G = C (sI-A)^-1 B: C' = C + T C A, D' = T C B
+    a, b, c = np.asarray(g.A), np.asarray(g.B), np.asarray(g.C)
+    return control.ss(a, b, c + derivative_time * c @ a, derivative_time * c @ b,
+                      states=list(g.state_labels), inputs=list(g.input_labels),
+                      outputs=[label("fin.pd_roll_rate")], name=g.name)
+
+
+def closed_loop_poles(open_loop: control.StateSpace, gains) -> np.ndarray:
+    """(K, nx) poles of u = -K y around a SISO open loop (A - K B (1 + K D)^-1 C)."""
+    a, b, c, d = (np.asarray(m) for m in (open_loop.A, open_loop.B, open_loop.C,
+                                         open_loop.D))
+    out = []
+    for k in np.atleast_1d(np.asarray(gains, dtype=float)):
+        f = k / (1.0 + k * float(d[0, 0]))
+        out.append(np.linalg.eigvals(a - f * b @ c))
+    return np.array(out)
+
+
+def gain_for_roll_damping(lin: LinearModel, zeta: float, derivative_time: float = 0.0,
+                          k_max: float | None = None) -> float:
+    """Smallest K >= 0 of fin.angle = -K (p + T_d p') giving the roll ship mode a damping
+    ratio >= zeta (bisection on the closed loop; the roll mode is followed as the pole
+    nearest the open-loop roll mode). Raises SeakeepError if not reached below k_max."""
+    from seakeep_model.analysis.eigen import modes, ship_mode
+
+    roll = ship_mode(modes(lin), "roll")
+    if roll is None:
+        raise SeakeepError("no oscillatory roll ship mode in the linear model")
+    ol = roll_rate_feedback(lin, derivative_time)
+
+    def roll_zeta(k: float) -> float:
+        poles = closed_loop_poles(ol, [k])[0]
+        p = poles[np.argmin(np.abs(poles - roll.eigenvalue))]
+        return float(-p.real / abs(p))
+
+    if roll_zeta(0.0) >= zeta:
+        return 0.0
+    hi = k_max or 1.0
+    while roll_zeta(hi) < zeta:
+        hi *= 2.0
+        if hi > (k_max or 1e3):
+            raise SeakeepError(f"roll damping ratio {zeta} not reached with K <= {hi:g} s "
+                               "(fin too small or speed too low?)")
+    lo = 0.0
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if roll_zeta(mid) < zeta else (lo, mid)
+    return hi
+
+
+def _interp_table(grid: np.ndarray, table: np.ndarray, w: np.ndarray) -> np.ndarray:
+    flat = table.reshape(len(grid), -1)
+    return np.stack([np.interp(w, grid, col) for col in flat.T], axis=-1).reshape(
+        (len(w),) + table.shape[1:])
+
+
+def database_rao(db, omega, heading_deg: float, speed: float, g: float = 9.81,
+                 depth: float = math.inf) -> tuple[np.ndarray, np.ndarray]:
+    """(rao (W, 6), we) solved in the frequency domain from the database itself:
+    [-we^2 (M + A(we, U)) + i we (B(we, U) + B_visc) + C] x = X, A and B interpolated
+    linearly in |we| on db.omega_e, X from the excitation table (interpolated as the runtime
+    does). The reference the linear model's response approximates."""
+    from seakeep_model.motion.excitation import ExcitationTable
+
+    w = np.atleast_1d(np.asarray(omega, dtype=float))
+    we = encounter(w, heading_deg, speed, g, depth)
+    x = ExcitationTable.from_database(db).interpolate(w, np.full(len(w), heading_deg), speed)
+    awe = np.abs(we)
+    a = _interp_table(db.omega_e, db.added_mass_at(speed), awe)
+    b = _interp_table(db.omega_e, db.damping_at(speed), awe) + db.viscous_damping
+    z = (-(we**2)[:, None, None] * (db.mass_matrix + a) + 1j * we[:, None, None] * b
+         + db.restoring)
+    return np.linalg.solve(z, x[..., None])[..., 0], we
+
+
+def radiation_fit_rao_error(lin: LinearModel, db, omega, heading_deg: float | None = None,
+                            g: float = 9.81, depth: float = math.inf) -> dict[str, np.ndarray]:
+    """What the zero-speed radiation-memory fit alone does to the RAO, to first order.
+
+    dK(i we) = K_fit - K_db (all 36 pairs, the dropped ones included; the memory is fitted at
+    zero speed and enters at every speed). The memory force -K nu = -i we K x is part of the
+    impedance Z(we) x = X, so dx = -Z^-1 (i we dK) x with Z and x from the database at the
+    operating speed (database_rao). Returns {"kernel_error": (W,) ||dK||/||K|| (Frobenius,
+    per frequency), "rao_error": (W, 6) |dx| per unit wave amplitude, "rao": (W, 6) database
+    RAO x, "we": (W,)}. The speed-term fits (if any) are not included.
+    """
+    from seakeep_model.motion.radiation import k_from
+
+    mu = lin.point.heading_deg if heading_deg is None else float(heading_deg)
+    speed = lin.point.speed
+    x, we = database_rao(db, omega, mu, speed, g, depth)
+    awe = np.abs(we)
+    a0 = _interp_table(db.omega_e, db.added_mass[0], awe)
+    b0 = _interp_table(db.omega_e, db.damping[0], awe)
+    k_db = k_from(a0, b0, awe[:, None, None], db.added_mass_inf[0][None])
+    rad = lin.model.radiation
+    eye = np.eye(rad.n_states)
+    k_fit = np.array([rad.c @ np.linalg.solve(1j * wk * eye - rad.a, rad.b) for wk in awe])
+    dk = k_fit - k_db
+    dk = np.where(we[:, None, None] < 0, np.conj(dk), dk)
+    a_w = _interp_table(db.omega_e, db.added_mass_at(speed), awe)
+    b_w = _interp_table(db.omega_e, db.damping_at(speed), awe) + db.viscous_damping
+    z = (-(we**2)[:, None, None] * (db.mass_matrix + a_w) + 1j * we[:, None, None] * b_w
+         + db.restoring)
+    dx = -np.linalg.solve(z, (1j * we[:, None, None] * dk) @ x[..., None])[..., 0]
+    rel = np.linalg.norm(dk, axis=(1, 2)) / np.maximum(np.linalg.norm(k_db, axis=(1, 2)),
+                                                       1e-300)
+    return {"kernel_error": rel, "rao_error": np.abs(dx), "rao": x, "we": we}
