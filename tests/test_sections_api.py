@@ -106,7 +106,7 @@ def test_auto_falls_back_to_frank_where_lewis_is_refused():
 @pytest.mark.parametrize("sec, omega, match", [
     (SimpleNamespace(beam=float("nan"), draft=1.0, area=1.0), OMEGA, "section 0: beam"),
     (SimpleNamespace(beam=2.0, draft=-1.0, area=1.0), OMEGA, "section 0: draft"),
-    (SimpleNamespace(beam=2.0, draft=1.0, area=3.0), OMEGA, "exceeds"),
+    (SimpleNamespace(beam=2.0, draft=1.0, area=2.5), OMEGA, "sigma = 1.2500 outside"),
     (SimpleNamespace(beam=2.0, draft=1.0, area=1.5), np.array([0.5, 0.0]), r"omega\[1\]"),
     (SimpleNamespace(beam=2.0, draft=1.0, area=1.5), np.array([0.5, np.nan]), r"omega\[1\]"),
 ])

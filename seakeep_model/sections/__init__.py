@@ -100,9 +100,8 @@ def _section_numbers(i: int, sec: Any) -> tuple[float, float, float]:
             raise SeakeepError(f"section {i}: {name} = {v!r} is not a finite number")
         if v < 0.0:
             raise SeakeepError(f"section {i}: {name} = {v!r} m must be >= 0")
-    if beam > 0.0 and draft > 0.0 and area > beam * draft * (1.0 + 1e-9):
-        raise SeakeepError(
-            f"section {i}: area {area:.6g} m^2 exceeds beam x draft = {beam * draft:.6g} m^2")
+    # area > B T is legitimate (beam below the waterline wider than at it): Lewis refuses
+    # sigma > 1, the close-fit method takes it
     return beam, draft, area
 
 
