@@ -247,6 +247,7 @@ LEWIS = MINIMAL.replace('kind = "wigley"', 'kind = "lewis"\nblock = 0.6\nmidship
     (("block = 0.6", "block = 0.99"), r"block: must be less than midship"),
     (("waterplane = 0.75", "waterplane = 1.0"), r"waterplane: must be < 1"),
     (("midship = 0.98", ""), r"\[geometry\] midship: missing"),
+    (("waterplane = 0.75", "waterplane = 0.75\nlcb = 30.0"), r"lcb: an LCB of .* out of reach"),
 ])
 def test_lewis_validation(edit, pattern):
     assert re.search(pattern, _error(LEWIS.replace(*edit)))

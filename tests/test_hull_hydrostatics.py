@@ -101,6 +101,16 @@ def test_lewis_parametric_honours_coefficients():
     assert hs.waterplane == pytest.approx(0.870, rel=5e-3)
     assert hs.midship == pytest.approx(0.9915, rel=1e-9)  # the midship section is exact
     assert hs.prismatic == pytest.approx(0.815 / 0.9915, rel=5e-3)
+    assert hs.lcb == 0.0 and hs.lcf == 0.0
+    # with the real model's LCB 0.0655 m forward (Tasai Table 4), from unequal fore/aft
+    # exponents: Simpson on 21 stations of the kinked area curve and the clamping of the
+    # full fore-end sections to sigma < 1 leave 0.3 mm on a 3 m hull
+    from pathlib import Path
+
+    text = Path(hull.source).read_text().replace("# lcb = 0.0655", "lcb = 0.0655")
+    shifted = loads_hull(text).hydrostatics
+    assert shifted.lcb == pytest.approx(0.0655, abs=5e-4) and shifted.lcf == 0.0
+    assert shifted.block == pytest.approx(0.815, rel=5e-3)
     # Tasai Table 4: GM = 0.072 m with KG ~ 0.135 m; our symmetric form gets within 5 %
     assert hs.gm_t == pytest.approx(0.072, rel=0.05)
 
@@ -241,14 +251,14 @@ def test_gz_slope_equals_gm_for_every_builtin(name):
 
 
 def test_gz_free_trim():
-    """Free trim: symmetric hulls with G over B do not trim (same GZ as fixed trim); the book
+    """Free trim: a fore-aft symmetric hull with G over B does not trim (same GZ); the book
     model, whose LCG (0.48 ft fwd) is ahead of its Simpson LCB, trims by the head by the
     small-angle amount theta = -(x_G - x_B)/GM_L."""
     from seakeep_model.hull.hydrostatics import _free_trim_level, _PolygonSet
 
-    lewis = load_hull("lewis")
+    wigley = load_hull("wigley")
     heel = np.array([10.0, 30.0, 60.0])
-    np.testing.assert_allclose(lewis.gz(heel, free_trim=True), lewis.gz(heel), atol=1e-9)
+    np.testing.assert_allclose(wigley.gz(heel, free_trim=True), wigley.gz(heel), atol=1e-9)
     book = load_hull("book_model")
     hs = book.hydrostatics
     _, theta = _free_trim_level(_PolygonSet(book.sections), 0.0, hs.volume, book.cog, 0.0,

@@ -10,8 +10,9 @@ centreplane in the calm waterplane; angles in degrees only where a key ends in `
   wigley, box:  length, beam, draft; depth (default 1.6 draft, i.e. a freeboard of 0.6 T:
                 an assumption when the real depth is unknown); n_stations (21, equally
                 spaced from x = -L/2 to L/2); wall-sided above the waterline
-  lewis:        as box plus block, midship, waterplane (coefficients on L, B, T); the
-                construction is in hull.shapes
+  lewis:        as box plus block, midship, waterplane (coefficients on L, B, T) and
+                lcb (x of the centre of buoyancy, m, default 0); the construction is in
+                hull.shapes
   offsets:      either [[geometry.stations]] tables, each with x and either
                   points = [[y, z], ...] (half-breadth, depth; keel-to-deck or deck-to-keel)
                   or beam, draft, area (a Lewis-form section with that area, wall-sided up
@@ -204,12 +205,16 @@ def _geometry(geo: Table, base: Path
         if block >= midship:
             geo.fail(f"[geometry] block: must be less than midship ({midship:g}): the "
                      f"prismatic coefficient block/midship must be < 1")
+        lcb = geo.number("lcb", 0.0)
         lo, hi = shapes.lewis_sigma_range(beam / (2.0 * draft))
         if not lo < midship < hi:
             geo.fail(f"[geometry] midship: {midship:g} is outside the Lewis-form range "
                      f"({lo:.3f}, {hi:.3f}) for B/T = {beam / draft:.3g}")
-        sections = shapes.parametric_lewis_sections(length, beam, draft, moulded, block,
-                                                    midship, waterplane, n)
+        try:
+            sections = shapes.parametric_lewis_sections(length, beam, draft, moulded, block,
+                                                        midship, waterplane, n, lcb=lcb)
+        except ValueError as exc:
+            geo.fail(f"[geometry] lcb: {exc}")
     return kind, sections, length, beam, draft, moulded
 
 

@@ -20,15 +20,16 @@ the centreline (by 1-3 % of T); such bottoms are capped flat at z = T and the Le
 raised until the capped section has the requested area, so every section built here has
 exactly the requested beam, draft and area (`lewis_points`).
 
-Parametric Lewis hull (geometry kind "lewis"), fore-aft symmetric, xi = 2x/L in [-1, 1]:
+Parametric Lewis hull (geometry kind "lewis"), xi = 2x/L in [-1, 1]:
 
     waterline half-breadth   b(xi) = B/2 (1 - |xi|^nw),     nw = Cwp/(1 - Cwp)
     sectional area           S(xi) = Cm B T (1 - |xi|^np),  np = Cp/(1 - Cp),  Cp = Cb/Cm
 
 so that the waterplane coefficient is exactly Cwp, the prismatic Cp, the block Cb and the
-midship Cm (mean of 1 - |xi|^n over [-1, 1] is n/(n + 1)). Each station is the Lewis form
+midship Cm (mean of 1 - |xi|^n over [-1, 1] is n/(n + 1)). An optional LCB gives the fore
+and aft bodies different exponents np (same Cp, centroid at the LCB). Each station is the Lewis form
 with beam 2 b(xi), draft T and sigma = S/(2 b T), which tends to Cm np/nw at the ends. Where
-sigma leaves the Lewis range (only in the fine ends) it is clamped to the range, which
+sigma leaves the Lewis range or exceeds 1 (only in the ends) it is clamped, which
 changes the displacement by a fraction of a percent; the hydrostatics report the achieved
 coefficients, not the requested ones.
 """
@@ -171,8 +172,11 @@ def lewis_points(beam: float, draft: float, sigma: float, n_points: int = 41
 
 
 def clamp_lewis_sigma(beam: float, draft: float, sigma: float) -> float:
-    """sigma moved (if needed) just inside the conventional Lewis range for this B/T."""
+    """sigma moved (if needed) just inside the conventional Lewis range for this B/T and
+    below 1 (a section fuller than its B x T rectangle would bulge beyond the waterline
+    beam, which strip-theory section methods reject)."""
     lo, hi = lewis_sigma_range(beam / (2.0 * draft))
+    hi = min(hi, 1.0)
     return min(max(sigma, lo * (1.0 + _LEWIS_MARGIN)), hi * (1.0 - _LEWIS_MARGIN))
 
 
@@ -188,16 +192,56 @@ def lewis_section(x: float, beam: float, draft: float, sigma: float, depth: floa
     return _with_deck(x, y, z, draft, depth)
 
 
+def area_curve_exponents(prismatic: float, lcb_fraction: float) -> tuple[float, float]:
+    """Exponents (n_aft, n_fwd) of S(xi) = Smax (1 - |xi|^n) aft / forward of midship with
+    prismatic coefficient `prismatic` and centre at xi = lcb_fraction (= LCB / (L/2)).
+
+    Each half-body of exponent n has mean n/(n+1) and first moment n/(2(n+2)); with the
+    half-body prismatics p_aft = Cp - d, p_fwd = Cp + d, d is found by bisection.
+    ValueError if that LCB cannot be reached with this prismatic.
+    """
+
+    def n_of(p: float) -> float:
+        return p / (1.0 - p)
+
+    def lcb_of(d: float) -> float:
+        na, nf = n_of(prismatic - d), n_of(prismatic + d)
+        return (nf / (2.0 * (nf + 2.0)) - na / (2.0 * (na + 2.0))) / (2.0 * prismatic)
+
+    if lcb_fraction == 0.0:
+        n = n_of(prismatic)
+        return n, n
+    d_max = min(prismatic, 1.0 - prismatic) * (1.0 - 1e-9)
+    sign = 1.0 if lcb_fraction > 0.0 else -1.0
+    if abs(lcb_of(sign * d_max)) < abs(lcb_fraction):
+        raise ValueError(f"an LCB of {lcb_fraction:.4g} L/2 is out of reach with a prismatic "
+                         f"coefficient of {prismatic:.4g} (at most {abs(lcb_of(d_max)):.4g})")
+    lo, hi = 0.0, sign * d_max
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        if abs(lcb_of(mid)) < abs(lcb_fraction):
+            lo = mid
+        else:
+            hi = mid
+    d = 0.5 * (lo + hi)
+    return n_of(prismatic - d), n_of(prismatic + d)
+
+
 def parametric_lewis_sections(length: float, beam: float, draft: float, depth: float,
                               block: float, midship: float, waterplane: float,
-                              n_stations: int) -> tuple[Section, ...]:
-    """The parametric Lewis hull of the module docstring, `n_stations` equally spaced."""
+                              n_stations: int, lcb: float = 0.0) -> tuple[Section, ...]:
+    """The parametric Lewis hull of the module docstring, `n_stations` equally spaced.
+
+    `lcb` (m, forward +) moves the centre of the sectional-area curve by giving the fore
+    and aft bodies different exponents (`area_curve_exponents`); the waterline stays
+    symmetric (LCF at midship).
+    """
     nw = waterplane / (1.0 - waterplane)
-    prismatic = block / midship
-    n_p = prismatic / (1.0 - prismatic)
+    n_aft, n_fwd = area_curve_exponents(block / midship, 2.0 * lcb / length)
     sections = []
     for x in np.linspace(-0.5 * length, 0.5 * length, n_stations):
         xi = min(abs(2.0 * x / length), 1.0)
+        n_p = n_fwd if x > 0.0 else n_aft
         bx = beam * (1.0 - xi**nw)
         area = midship * beam * draft * (1.0 - xi**n_p)
         if bx <= 1e-9 * beam or area <= 0.0:
