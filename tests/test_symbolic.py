@@ -45,7 +45,10 @@ def test_layout_names_and_sizes(model):
     names = [v.name for v in model.states]
     assert names[:12] == [f"motion.{d}" for d in DOF_NAMES] + [f"velocity.{d}" for d in
                                                                DOF_NAMES]
-    assert model.nx == 12 + model.radiation.n_states
+    assert model.nx == (12 + model.radiation.n_states + model.speed.n_states(1)
+                        + model.speed.n_states(2))
+    blocks = model.info["state_blocks"]
+    assert blocks["radiation_u2"][1] == model.nx
     inputs = [v.name for v in model.inputs]
     assert inputs[:9] == ["ship.speed", "fin.angle", "rudder.angle"] + [
         f"force.external.{n}" for n in "xyzkmn"]
@@ -203,15 +206,61 @@ def test_linear_model_reproduces_the_frequency_domain_solution_at_zero_speed(mod
         np.testing.assert_allclose(xs, ref, rtol=1e-5, atol=1e-9 * np.max(np.abs(ref)))
 
 
-def test_speed_terms_of_stf_form(db):
+def test_high_frequency_speed_terms_of_stf_form(db):
     sp = speed_terms(db)
-    w_max = db.omega_e[-1]
     # STF A55 = A55^0 + U^2/w^2 A33^0  ->  C_2,inf(4, 4) = -A33^0(w_max): the Munk moment
     assert sp["C_inf"][2, 4, 4] == pytest.approx(-db.added_mass[0, -1, 2, 2])
     # STF B35 = B35^0 + U A33^0  ->  B_1,inf(2, 4) = A33^0(w_max)
     assert sp["B_inf"][1, 2, 4] == pytest.approx(db.added_mass[0, -1, 2, 2])
     assert sp["C_inf"][1, 2, 4] == pytest.approx(db.damping[0, -1, 2, 2])
-    assert w_max > 0 and np.all(sp["B_inf"][0] == 0)
+    assert np.all(sp["B_inf"][0] == 0)
+
+
+@pytest.fixture(scope="module")
+def exact_model(db):
+    # tight fit tolerance: the synthetic kernels are exact rationals, so the fits are exact
+    return build_model(db, ModelOptions(fit_tol=1e-7))
+
+
+def test_fitted_speed_terms_recover_the_stf_structure(exact_model, db):
+    spd = exact_model.speed
+    a33 = db.added_mass_inf[0, 2, 2]
+    # G_1,35 = A33,inf s + K33(s): damping A33,inf, no stiffness, memory = the heave kernel
+    assert spd.damping[1, 2, 4] == pytest.approx(a33, rel=1e-6)
+    assert abs(spd.stiffness[1, 2, 4]) < 1e-6 * a33
+    # G_2,55 = -A33,inf - K33(s)/s: the Munk stiffness -A33,inf
+    assert spd.stiffness[2, 4, 4] == pytest.approx(-a33, rel=1e-6)
+    assert all(f.error < 1e-6 for f in spd.fits)
+
+
+def test_linear_model_reproduces_the_frequency_domain_solution_at_speed(exact_model, db):
+    model = exact_model
+    speed = 5.0
+    u = _u(model, ship__speed=speed)
+    p = model.defaults("parameters")
+    jx = np.asarray(model.ode_jac_x(np.zeros(model.nx), u, p))
+    ju = np.asarray(model.ode_jac_u(np.zeros(model.nx), u, p))
+    cols = [model.index("inputs", f"excitation.{n}") for n in
+            ("force.x", "force.y", "force.z", "moment.k", "moment.m", "moment.n")]
+    for k, mu in ((35, 180.0), (45, 135.0)):
+        w = db.omega_e[k]  # treated as the encounter frequency; force from the table at w
+        force = model.excitation.interpolate([w], [mu], speed)[0]
+        xs = np.linalg.solve(1j * w * np.eye(model.nx) - jx, ju[:, cols] @ force)[:6]
+        ref = harmonic_response(db, w, force, speed=speed)
+        # exact fits (1e-7): the time-domain model equals A(w, U), B(w, U) of the database
+        np.testing.assert_allclose(xs, ref, rtol=1e-5, atol=1e-9 * np.max(np.abs(ref)))
+
+
+def test_spring_makes_the_model_stable_at_speed(exact_model):
+    model = exact_model
+    u = _u(model, ship__speed=10.0)
+    p = model.defaults("parameters")
+    lam_free = np.linalg.eigvals(np.asarray(model.ode_jac_x(np.zeros(model.nx), u, p)))
+    # strip theory at speed: the Munk yaw moment makes sway-yaw directionally unstable
+    assert lam_free.real.max() > 1e-3
+    p[model.index("parameters", "model.spring.period_s")] = 100.0
+    lam = np.linalg.eigvals(np.asarray(model.ode_jac_x(np.zeros(model.nx), u, p)))
+    assert lam.real.max() < 0.0
 
 
 def test_bad_options_are_clear_errors(db):

@@ -34,11 +34,13 @@ def _harmonic_fit(t, y, w):
     return c[0] + 1j * c[1]
 
 
-def _linear_response(model, w, force, speed):
+def _linear_response(model, w, force, speed, params=None):
     """Steady response of the model's own linearisation at speed U to excitation `force`."""
     u = model.defaults("inputs")
     u[model.index("inputs", "ship.speed")] = speed
     p = model.defaults("parameters")
+    for key, val in (params or {}).items():
+        p[model.index("parameters", key)] = val
     x0 = np.zeros(model.nx)
     jx = np.asarray(model.ode_jac_x(x0, u, p))
     ju = np.asarray(model.ode_jac_u(x0, u, p))
@@ -71,9 +73,12 @@ def test_regular_wave_at_speed_equals_the_linear_model(model, db):
     speed, w, mu = 5.0, 0.7, 180.0
     comps = regular_wave(1.0, w, mu)
     w_e = w - comps[4][0] * speed * np.cos(np.radians(mu))
-    ds = simulate(model, 300.0, 0.05, waves=comps, speed=speed, ramp_time=50.0)
+    # the spring keeps the (physically) directionally unstable sway-yaw of strip theory at
+    # speed from growing out of round-off; the reference linearisation includes it too
+    spring = {"model.spring.period_s": 100.0}
+    ds = simulate(model, 300.0, 0.05, waves=comps, speed=speed, ramp_time=50.0, params=spring)
     force = model.excitation.interpolate([w], [mu], speed)[0]
-    ref = _linear_response(model, w_e, force, speed)
+    ref = _linear_response(model, w_e, force, speed, spring)
     t = ds.time.values
     sel = t >= 220.0
     for k in (0, 2, 4):  # head seas: surge, heave, pitch
@@ -144,7 +149,7 @@ def test_irregular_sea_is_the_superposition_of_component_responses(model):
 def test_speed_change_mid_run_is_smooth(model):
     sched = (np.array([0.0, 100.0, 110.0]), np.array([0.0, 0.0, 6.0]))
     ds = simulate(model, 200.0, 0.1, waves=regular_wave(1.0, 0.7, 180.0), speed=sched,
-                  ramp_time=40.0)
+                  ramp_time=40.0, params={"model.spring.period_s": 100.0})
     x = ds["state"].values
     assert np.all(np.isfinite(x))
     step = np.max(np.abs(np.diff(x, axis=0)), axis=1)

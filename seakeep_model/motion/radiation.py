@@ -38,6 +38,7 @@ balanced for conditioning, and a block state space of the whole 6x6 radiation fo
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -216,7 +217,9 @@ def _balanced(a: np.ndarray, b: np.ndarray, c: np.ndarray):
 
 
 def _state_space(num: np.ndarray, den: np.ndarray, w_ref: float, scale: float):
-    a, b, c, d = scipy.signal.tf2ss(num, den)
+    with warnings.catch_warnings():  # tiny leading numerator terms: checked by the caller's
+        warnings.simplefilter("ignore", scipy.signal.BadCoefficients)  # error on the data
+        a, b, c, d = scipy.signal.tf2ss(num, den)
     if abs(float(np.ravel(d)[0])) > 1e-9 * max(np.max(np.abs(c)), 1e-300):
         raise RuntimeError("radiation fit is not strictly proper")
     return _balanced(a * w_ref, b[:, 0] * w_ref, c[0] * scale)
@@ -494,3 +497,218 @@ def assemble(fits: list[KernelFit], dropped=()) -> RadiationStateSpace:
         k += f.order
     return RadiationStateSpace(a=a, b=b, c=c, fits=tuple(fits), a_inf=a_inf,
                                dropped=tuple(dropped))
+
+
+# ---- speed-dependent terms in displacement form ------------------------------------------
+
+@dataclass(frozen=True)
+class DisplacementFit:
+    """G(s) = stiffness + damping s + c^T (sI - a)^-1 b: force per unit displacement (N/m ...).
+
+    Used for the speed-dependent radiation terms: for speed power n (1 or 2) and pair (i, j),
+    G = -w^2 (A_n(w) - A_n,inf) + i w B_n(w), the part of the force coefficient of U^n beyond
+    its infinite-frequency added mass. The realisation is driven by the displacement eta_j.
+    """
+
+    i: int
+    j: int
+    power: int
+    order: int
+    a: np.ndarray
+    b: np.ndarray
+    c: np.ndarray
+    stiffness: float
+    damping: float
+    error: float
+
+    def response(self, omega: np.ndarray) -> np.ndarray:
+        w = np.asarray(omega, dtype=float)
+        mem = _frequency_response(self.a, self.b, self.c, w) if self.order else 0.0
+        return self.stiffness + 1j * w * self.damping + mem
+
+    @property
+    def poles(self) -> np.ndarray:
+        return np.linalg.eigvals(self.a) if self.order else np.zeros(0)
+
+
+def _fit_with_den(s, g, den, m):
+    """Least squares g ~ c + b s + P(s)/den(s) (deg P < m). Returns (num high-first, c, b)."""
+    cols = [np.ones_like(s), s]
+    if m:
+        qs = np.polyval(den, s)
+        cols += [s**k / qs for k in range(m)]
+    basis = np.stack(cols, axis=1)
+    lhs = np.concatenate([basis.real, basis.imag])
+    rhs = np.concatenate([g.real, g.imag])
+    sol, *_ = np.linalg.lstsq(lhs, rhs, rcond=None)
+    num = sol[2:][::-1] if m else np.zeros(0)
+    return num, sol[0], sol[1]
+
+
+def fit_displacement_kernel(
+    omega: np.ndarray,
+    g: np.ndarray,
+    *,
+    tol: float = DEFAULT_TOL,
+    max_order: int = DEFAULT_MAX_ORDER,
+    pair: tuple[int, int] = (-1, -1),
+    power: int = 1,
+) -> DisplacementFit:
+    """Fit G(iw) (complex, (W,)) by c + b s + R(s), R strictly proper and stable.
+
+    Order m = 0 (no states: a constant stiffness and damping) up to max_order: the smallest m
+    whose normalised error ||G_fit - G|| / ||G|| is below tol, else the least error. The
+    linear (Levy/SK) fit of G Q = N (deg N = m + 1) gives c, b from N's two leading
+    coefficients; unstable poles are reflected and a bounded stable refinement follows when
+    the error is above tol, as in `fit_kernel`. Fits whose memory part overshoots the data's
+    maximum by more than OVERSHOOT on the dense grid are rejected.
+    """
+    w = np.asarray(omega, dtype=float)
+    gd = np.asarray(g, dtype=complex)
+    if gd.shape != w.shape or not np.all(np.isfinite(gd)):
+        raise SeakeepError(f"speed-term fit of pair {pair}: data must be finite, shaped omega")
+    w_ref = float(np.sqrt(w[0] * w[-1]))
+    scale = float(np.max(np.abs(gd))) or 1.0
+    s = 1j * w / w_ref
+    gn = gd / scale
+    s_dense = 1j * _dense_grid(w) / w_ref
+    best = None
+    for m in range(0, max_order + 1):
+        den = np.array([1.0])
+        if m:
+            _n, q = _sk_fit(s, gn, m, range(0, m + 2))
+            den = _stable_denominator(q)
+        num, c0, b0 = _fit_with_den(s, gn, den, m)
+
+        def err_of(num, c0, b0, den, m=m):
+            fit = c0 + b0 * s + (np.polyval(num, s) / np.polyval(den, s) if m else 0.0)
+            return _error(fit, gn)
+
+        err = err_of(num, c0, b0, den)
+        if m and err > tol:
+            def project(d, m=m):
+                nu, cc, bb = _fit_with_den(s, gn, d, m)
+                fit = cc + bb * s + np.polyval(nu, s) / np.polyval(d, s)
+                return fit - gn, np.polyval(nu, s_dense) / np.polyval(d, s_dense)
+
+            den2 = _refine_stable(den, m, w, w_ref, project, passive=False)
+            num2, c2, b2 = _fit_with_den(s, gn, den2, m)
+            err2 = err_of(num2, c2, b2, den2)
+            if err2 < err:
+                num, c0, b0, den, err = num2, c2, b2, den2, err2
+        if m:
+            mem_dense = np.polyval(num, s_dense) / np.polyval(den, s_dense)
+            if np.max(np.abs(mem_dense)) > OVERSHOOT:
+                continue
+            a, b, c = _state_space(np.atleast_1d(num), den, w_ref, scale)
+        else:
+            a, b, c = np.zeros((0, 0)), np.zeros(0), np.zeros(0)
+        cand = DisplacementFit(i=pair[0], j=pair[1], power=power, order=m, a=a, b=b, c=c,
+                               stiffness=float(c0) * scale, damping=float(b0) * scale / w_ref,
+                               error=err)
+        if m:
+            cand = DisplacementFit(**{**cand.__dict__,
+                                      "error": _error(cand.response(w), gd)})
+        if best is None or cand.error < best.error - 1e-12:
+            best = cand
+        if cand.error < tol:
+            best = cand
+            break
+    return best
+
+
+@dataclass(frozen=True)
+class SpeedStateSpace:
+    """Speed-dependent radiation terms: for n = 1, 2 the force -U^n (A_n,inf nu' + D_n nu +
+    S_n eta + c_n x_n), x_n' = a_n x_n + b_n eta (block state spaces driven by displacement).
+
+    damping, stiffness: (3, 6, 6) D_n, S_n (index 0 unused: zeros); a, b, c: per power n the
+    block matrices (index 0 unused: empty); fits: all DisplacementFit.
+    """
+
+    damping: np.ndarray
+    stiffness: np.ndarray
+    a: tuple[np.ndarray, np.ndarray, np.ndarray]
+    b: tuple[np.ndarray, np.ndarray, np.ndarray]
+    c: tuple[np.ndarray, np.ndarray, np.ndarray]
+    fits: tuple[DisplacementFit, ...]
+
+    def n_states(self, power: int) -> int:
+        return self.a[power].shape[0]
+
+    def response(self, omega: np.ndarray, power: int) -> np.ndarray:
+        """Fitted G_n(iw), shape (W, 6, 6)."""
+        w = np.atleast_1d(np.asarray(omega, dtype=float))
+        out = np.zeros((len(w), 6, 6), dtype=complex)
+        for f in self.fits:
+            if f.power == power:
+                out[:, f.i, f.j] += f.response(w)
+        return out
+
+    def info(self) -> dict:
+        return {
+            "n_states": [self.n_states(1), self.n_states(2)],
+            "pairs": [{"i": f.i, "j": f.j, "power": f.power, "order": f.order,
+                       "error": float(f.error), "stiffness": f.stiffness,
+                       "damping": f.damping,
+                       "max_pole_real": float(np.max(f.poles.real)) if f.order else None}
+                      for f in self.fits],
+        }
+
+
+def fit_speed_terms(
+    omega: np.ndarray,
+    added_mass: np.ndarray,
+    damping: np.ndarray,
+    added_mass_inf: np.ndarray,
+    *,
+    speed_ref: float,
+    tol: float = DEFAULT_TOL,
+    max_order: int = DEFAULT_MAX_ORDER,
+    threshold: float = DEFAULT_THRESHOLD,
+) -> SpeedStateSpace:
+    """Fit the U^1 and U^2 radiation terms of a database ((3, W, 6, 6) A, B; (3, 6, 6) A_inf).
+
+    A pair (n, i, j) is fitted when speed_ref^n max|G_n,ij| >= threshold *
+    sqrt(max|H0_ii| max|H0_jj|), H0 = -w^2 A0 + i w B0 the zero-speed radiation impedance
+    (or when that reference is zero and G is not).
+    """
+    w = np.asarray(omega, dtype=float)
+    am = np.asarray(added_mass, dtype=float)
+    bd = np.asarray(damping, dtype=float)
+    ai = np.asarray(added_mass_inf, dtype=float)
+    h0 = np.max(np.abs(-(w**2)[:, None, None] * am[0] + 1j * w[:, None, None] * bd[0]), axis=0)
+    fits: list[DisplacementFit] = []
+    dmp = np.zeros((3, 6, 6))
+    stf = np.zeros((3, 6, 6))
+    blocks: list = [(np.zeros((0, 0)), np.zeros((0, 6)), np.zeros((6, 0)))]
+    for n in (1, 2):
+        g_all = -(w**2)[:, None, None] * (am[n] - ai[n][None]) + 1j * w[:, None, None] * bd[n]
+        mag = np.max(np.abs(g_all), axis=0)
+        pf: list[DisplacementFit] = []
+        for i in range(6):
+            for j in range(6):
+                ref = np.sqrt(h0[i, i] * h0[j, j])
+                if mag[i, j] == 0.0 or (ref > 0 and speed_ref**n * mag[i, j] < threshold * ref):
+                    continue
+                f = fit_displacement_kernel(w, g_all[:, i, j], tol=tol, max_order=max_order,
+                                            pair=(i, j), power=n)
+                pf.append(f)
+                dmp[n, i, j] = f.damping
+                stf[n, i, j] = f.stiffness
+        nr = sum(f.order for f in pf)
+        a = np.zeros((nr, nr))
+        b = np.zeros((nr, 6))
+        c = np.zeros((6, nr))
+        k = 0
+        for f in pf:
+            sl = slice(k, k + f.order)
+            a[sl, sl] = f.a
+            b[sl, f.j] = f.b
+            c[f.i, sl] = f.c
+            k += f.order
+        blocks.append((a, b, c))
+        fits += pf
+    return SpeedStateSpace(damping=dmp, stiffness=stf, a=tuple(x[0] for x in blocks),
+                           b=tuple(x[1] for x in blocks), c=tuple(x[2] for x in blocks),
+                           fits=tuple(fits))

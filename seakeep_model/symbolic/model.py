@@ -11,24 +11,28 @@ motion at speed U in axes moving with the ship):
 
 * Radiation memory C_r x_r: the zero-speed retardation kernel fitted by
   `seakeep_model.motion.radiation` (Cummins; stable, diagonals passive).
-* Speed dependence (Perez & Fossen 2007, "Kinematic models for manoeuvring and seakeeping of
-  marine vessels", MIC 28(1); Fossen 2011 ch. 5: the memory is kept at zero speed and the
-  speed-dependent terms enter through their high-frequency limits). The database gives
-  A(w, U) = A0 + U A1 + U^2 A2 and B(w, U) = B0 + U B1 + U^2 B2 (strip-theory form). For
-  harmonic motion the radiation force is F = (w^2 A - i w B) x; for each speed order n >= 1
-  the high-frequency asymptote of that term is
-      F_n ~ -U^n (A_n,inf nu' + B_n,inf nu + C_n,inf eta),
-      A_n,inf = database added_mass_inf[n],   B_n,inf = B_n(w_max),
-      C_n,inf = -w_max^2 (A_n(w_max) - A_n,inf),
-  w_max the highest tabulated encounter frequency. C_n,inf captures the strip-theory terms
-  that go as 1/w^2 in the added mass (e.g. STF A55 ~ U^2 A33/w^2 -> the Munk moment
-  -U^2 A33 eta5; A35 ~ -U B33/w^2 -> U B33(w_max) eta5). So A_inf(U), B_inf(U), C_inf(U) are
-  quadratic polynomials in U evaluated symbolically from the input `ship.speed`: the speed
-  may change during a run without a jump in any state (the radiation states are driven by nu
-  only). LIMITATION: the frequency dependence of the speed terms (e.g. U B33(w) eta5 at wave
-  frequencies) is represented only by its high-frequency value; at U = 0 the model equals
-  the database exactly up to the radiation-fit error. `info["speed_terms"]` lists the
-  matrices used.
+* Speed dependence. The database gives A(w, U) = A0 + U A1 + U^2 A2 and
+  B(w, U) = B0 + U B1 + U^2 B2 (strip-theory form). For harmonic motion the radiation force
+  is F = -H x with H = -w^2 A + i w B, so the coefficient of U^n (n = 1, 2) is
+  H_n = -w^2 A_n + i w B_n = s^2 A_n,inf + G_n(s), s = i w, and each significant G_n,ij is
+  fitted as G = S + D s + R(s), R strictly proper and stable
+  (`radiation.fit_speed_terms`): a stiffness S, a damping D and a memory R driven by the
+  DISPLACEMENT eta_j. In the time domain
+      F_n = -U^n (A_n,inf nu' + D_n nu + S_n eta + c_n x_n),   x_n' = a_n x_n + b_n eta.
+  This is exact for strip theory's structure: e.g. STF B35 = B35^0 + U A33, A35 = A35^0 -
+  U B33/w^2 give G_1,35 = A33,inf s + K33(s) (the heave memory driven by pitch), and
+  A55 += U^2 A33/w^2, B55 += U^2 B33/w^2 give G_2,55 = -A33,inf - K33(s)/s (the Munk
+  moment and its memory). The memory states are driven by eta and nu only, never by U, and
+  U multiplies only their outputs, so `ship.speed` may change during a run without a jump
+  in any state; at every constant speed the model reproduces the database's A(w, U),
+  B(w, U) to the fit errors in `info`. `ModelOptions(speed_terms="high-frequency")` keeps
+  only the high-frequency limits instead (Perez & Fossen 2007, MIC 28(1); Fossen 2011
+  ch. 5: memory at U = 0; D_n = B_n(w_max), S_n = -w_max^2 (A_n(w_max) - A_n,inf)), which
+  misses the frequency dependence of the speed terms (e.g. U B33(w) eta5).
+  CAUTION: at speed, strip theory's sway-yaw has no restoring and a destabilising Munk
+  moment (S_2,66 ~ -A22); without the viscous hull lift of manoeuvring theory the linear
+  sway-yaw model is directionally unstable at speed (growth rate ~0.1-0.2 /s on a 100 m
+  hull at 3-9 m/s). Close the loop with the rudder (an autopilot) or use the spring.
 * Rigid body: the database mass matrix about the reference point; no Coriolis terms since
   the axes translate steadily (Newton's law holds in them).
 * Fins (roll stabilisers, an antisymmetric pair): lift per fin L = 0.5 rho U|U| A CL_a d,
@@ -42,9 +46,13 @@ motion at speed U in axes moving with the ship):
   (rudder aft, x < 0: a positive angle turns the bow to port).
 * External force/moment force.external.* in body axes at the origin, added as is.
 * Optional weak horizontal spring on surge, sway and yaw (keeps a drifting ship near its
-  mean position in long runs): k_j = m_j w_s^2, d_j = 2 zeta_s m_j w_s, w_s = 2 pi /
-  model.spring.period_s, m_j the diagonal of M + A_inf(U); period 0 = off (the default: the
-  spring changes the low-frequency response, leave it off for analysis).
+  mean position and on its course in long runs; a stand-in for mooring/DP/autopilot):
+  k_j = m_j w_s^2 + max(0, -S_jj(U)), d_j = 2 zeta_s m_j w_s, w_s = 2 pi /
+  model.spring.period_s, m_j the diagonal of M + A_inf(U), S(U) the static (s = 0) speed
+  stiffness of the radiation terms: the spring first cancels a negative static stiffness
+  (the Munk yaw moment) and then adds m_j w_s^2, which makes the linear model stable at any
+  speed. Period 0 = off (the default: the spring changes the low-frequency response, leave
+  it off for analysis, and on for long runs at speed without an autopilot).
 * Quadratic roll damping b44q |p| p: the only nonlinearity (b44q defaults to the database's
   quadratic_roll_damping, 0 for a purely linear model).
 
@@ -74,7 +82,9 @@ from seakeep_model.motion.radiation import (
     DEFAULT_THRESHOLD,
     DEFAULT_TOL,
     RadiationStateSpace,
+    SpeedStateSpace,
     fit_radiation,
+    fit_speed_terms,
 )
 from seakeep_model.strip.database import DOF_NAMES, HydroDatabase
 
@@ -137,6 +147,9 @@ class ModelOptions:
     spring_period_s, spring_damping_ratio: the weak horizontal spring (period 0 = off).
     radiation: a pre-fitted RadiationStateSpace (None: fitted from the database with fit_tol,
     fit_max_order, fit_threshold).
+    speed_terms: "fitted" (speed terms as fitted displacement-driven memories, the default)
+    or "high-frequency" (their high-frequency limits only); speed_fit: a pre-fitted
+    SpeedStateSpace for "fitted".
     """
 
     fins: FinOptions | None = None
@@ -146,6 +159,8 @@ class ModelOptions:
     spring_period_s: float = 0.0
     spring_damping_ratio: float = 0.7
     radiation: RadiationStateSpace | None = None
+    speed_terms: str = "fitted"
+    speed_fit: SpeedStateSpace | None = None
     fit_tol: float = DEFAULT_TOL
     fit_max_order: int = DEFAULT_MAX_ORDER
     fit_threshold: float = DEFAULT_THRESHOLD
@@ -191,6 +206,7 @@ class SymbolicModel:
     out_jac_u: ca.Function
     excitation: ExcitationTable
     radiation: RadiationStateSpace
+    speed: SpeedStateSpace | None
     info: dict
 
     @property
@@ -231,12 +247,16 @@ def _validate(db: HydroDatabase, opt: ModelOptions) -> None:
         if obj is not None:
             if obj.area < 0 or obj.max_angle <= 0:
                 raise SeakeepError(f"model {label}: area must be >= 0 and max_angle > 0")
+    if opt.speed_terms not in ("fitted", "high-frequency"):
+        raise SeakeepError(f"model speed_terms '{opt.speed_terms}': use 'fitted' or "
+                           "'high-frequency'")
     if opt.spring_period_s < 0 or opt.spring_damping_ratio < 0:
         raise SeakeepError("model spring: period and damping ratio must be >= 0")
 
 
 def speed_terms(db: HydroDatabase) -> dict[str, np.ndarray]:
-    """High-frequency speed matrices (3, 6, 6) A_n,inf, B_n,inf, C_n,inf (n = 0, 1, 2).
+    """High-frequency speed matrices (3, 6, 6) A_n,inf, B_n,inf, C_n,inf (n = 0, 1, 2), for
+    speed_terms="high-frequency".
 
     n = 0 entries of B and C are zero (the zero-speed damping is in the memory kernel).
     """
@@ -258,8 +278,21 @@ def build_model(db: HydroDatabase, options: ModelOptions | None = None) -> Symbo
         rad = fit_radiation(db.omega_e, db.added_mass[0], db.damping[0], db.added_mass_inf[0],
                             tol=opt.fit_tol, max_order=opt.fit_max_order,
                             threshold=opt.fit_threshold)
-    nr = rad.n_states
-    sp = speed_terms(db)
+    nr0 = rad.n_states
+    spd = None
+    if opt.speed_terms == "fitted":
+        spd = opt.speed_fit
+        if spd is None:
+            spd = fit_speed_terms(db.omega_e, db.added_mass, db.damping, db.added_mass_inf,
+                                  speed_ref=max(float(db.speed[-1]), 1.0), tol=opt.fit_tol,
+                                  max_order=opt.fit_max_order, threshold=opt.fit_threshold)
+        sp = {"A_inf": np.array(db.added_mass_inf, dtype=float), "B_inf": spd.damping,
+              "C_inf": spd.stiffness}
+        nr1, nr2 = spd.n_states(1), spd.n_states(2)
+    else:
+        sp = speed_terms(db)
+        nr1 = nr2 = 0
+    nr = nr0 + nr1 + nr2
     points = dict(opt.points)
 
     # ---- variables -------------------------------------------------------------------
@@ -270,9 +303,13 @@ def build_model(db: HydroDatabase, options: ModelOptions | None = None) -> Symbo
     pair_of = []
     for f in rad.fits:
         pair_of += [(f.i, f.j, m) for m in range(f.order)]
-    states += [Variable(f"radiation.x{k}", "1",
-                        f"radiation memory state {m} of pair {DOF_NAMES[i]}-{DOF_NAMES[j]}",
-                        0.0, "local") for k, (i, j, m) in enumerate(pair_of)]
+    labels = [f"zero-speed radiation memory state {m} of pair {DOF_NAMES[i]}-{DOF_NAMES[j]}"
+              for i, j, m in pair_of]
+    for f in (spd.fits if spd is not None else ()):
+        labels += [f"U^{f.power} radiation memory state {m} of pair {DOF_NAMES[f.i]}-"
+                   f"{DOF_NAMES[f.j]} (driven by displacement)" for m in range(f.order)]
+    states += [Variable(f"radiation.x{k}", "1", text, 0.0, "local")
+               for k, text in enumerate(labels)]
 
     inputs = [
         Variable("ship.speed", "m/s", "ship speed ahead", float(opt.speed), "input"),
@@ -337,7 +374,10 @@ def build_model(db: HydroDatabase, options: ModelOptions | None = None) -> Symbo
     p = ca.SX.sym("p", np_)
     pi = {v.name: p[k] for k, v in enumerate(params)}
     ui = {v.name: u[k] for k, v in enumerate(inputs)}
-    eta, nu, xr = x[0:6], x[6:12], x[12:]
+    eta, nu = x[0:6], x[6:12]
+    xr0 = x[12:12 + nr0]
+    xr1 = x[12 + nr0:12 + nr0 + nr1]
+    xr2 = x[12 + nr0 + nr1:]
     speed = ui["ship.speed"]
 
     def poly(mats: np.ndarray) -> ca.SX:
@@ -357,8 +397,16 @@ def build_model(db: HydroDatabase, options: ModelOptions | None = None) -> Symbo
         0, 0, pi["model.restoring.extra.heave"], pi["model.restoring.extra.roll"],
         pi["model.restoring.extra.pitch"], 0)) + c_inf_u
 
-    mu_rad = ca.DM(rad.c) @ xr if nr else ca.SX.zeros(6)
-    xr_dot = (ca.DM(rad.a) @ xr + ca.DM(rad.b) @ nu) if nr else ca.SX.zeros(0)
+    mu_rad = ca.SX.zeros(6)
+    xr_dots = []
+    if nr0:
+        mu_rad += ca.DM(rad.c) @ xr0
+        xr_dots.append(ca.DM(rad.a) @ xr0 + ca.DM(rad.b) @ nu)
+    for power, xs, n_s in ((1, xr1, nr1), (2, xr2, nr2)):
+        if n_s:
+            mu_rad += speed**power * (ca.DM(spd.c[power]) @ xs)
+            xr_dots.append(ca.DM(spd.a[power]) @ xs + ca.DM(spd.b[power]) @ eta)
+    xr_dot = ca.vertcat(*xr_dots) if xr_dots else ca.SX.zeros(0)
 
     quad = ca.vertcat(0, 0, 0, pi["model.roll_damping.quadratic"] * ca.fabs(nu[3]) * nu[3], 0, 0)
     tau_exc = ca.vertcat(*[ui[f"excitation.{AXIS_FORCE[k]}"] for k in range(6)])
@@ -378,7 +426,16 @@ def build_model(db: HydroDatabase, options: ModelOptions | None = None) -> Symbo
     w_s = ca.if_else(period > 0, 2 * np.pi / ca.fmax(period, 1e-12), 0.0)
     m_diag = ca.diag(m_total)
     sel = ca.DM([1, 1, 0, 0, 0, 1])
-    tau_spring = sel * (m_diag * w_s**2 * eta
+    # static speed stiffness (stiffness + memory at s = 0) of the horizontal modes; a
+    # negative diagonal (the Munk yaw moment) is cancelled by the spring when it is on
+    s_static = ca.diag(c_inf_u)
+    if spd is not None:
+        for power in (1, 2):
+            if spd.n_states(power):
+                dc = -spd.c[power] @ np.linalg.solve(spd.a[power], spd.b[power])
+                s_static += speed**power * ca.DM(np.diag(dc))
+    k_comp = ca.if_else(period > 0, ca.fmax(-s_static, 0.0), ca.DM.zeros(6))
+    tau_spring = sel * ((m_diag * w_s**2 + k_comp) * eta
                         + 2 * pi["model.spring.damping_ratio"] * m_diag * w_s * nu)
 
     load_hydro_wo_inertia = tau_exc - b_lin @ nu - quad - mu_rad - c_total @ eta
@@ -431,7 +488,11 @@ def build_model(db: HydroDatabase, options: ModelOptions | None = None) -> Symbo
     info = {
         "radiation": rad.info(),
         "speed_terms": {k: v.tolist() for k, v in sp.items()},
-        "speed_terms_method": "high-frequency limits (Perez & Fossen 2007); memory at U = 0",
+        "speed_terms_method": opt.speed_terms,
+        "speed_fit": spd.info() if spd is not None else None,
+        "state_blocks": {"eta": [0, 6], "nu": [6, 12], "radiation_u0": [12, 12 + nr0],
+                         "radiation_u1": [12 + nr0, 12 + nr0 + nr1],
+                         "radiation_u2": [12 + nr0 + nr1, 12 + nr]},
         "fin_saturation": "hard clip",
         "points": {k: list(v) for k, v in points.items()},
         "database": db.name,
@@ -442,5 +503,5 @@ def build_model(db: HydroDatabase, options: ModelOptions | None = None) -> Symbo
         outputs=tuple(outputs), ode=ode,
         ode_jac_x=jac("ode_jac_x", xdot, x, "x"), ode_jac_u=jac("ode_jac_u", xdot, u, "u"),
         out=out, out_jac_x=jac("out_jac_x", y, x, "x"), out_jac_u=jac("out_jac_u", y, u, "u"),
-        excitation=ExcitationTable.from_database(db), radiation=rad, info=info,
+        excitation=ExcitationTable.from_database(db), radiation=rad, speed=spd, info=info,
     )
