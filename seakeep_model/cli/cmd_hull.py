@@ -55,15 +55,11 @@ def _heels(text: str) -> list[float]:
 
 def hull_report(hull, heel_deg: list[float], free_trim: bool = False) -> dict:
     """The report of `seakeep hull` as a dict (the JSON contract of the module docstring)."""
-    import warnings
-
     from seakeep_model.hull.hydrostatics import HYDROSTATICS_UNITS
     from seakeep_model.motion.estimates import natural_periods
 
     hs = hull.hydrostatics
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)  # estimates' fallback notice
-        periods = natural_periods(hull)
+    periods = natural_periods(hull)
     gz = hull.gz(heel_deg, free_trim=free_trim)
     report = {
         "name": hull.name, "kind": hull.kind, "source": hull.source,
