@@ -29,6 +29,7 @@ from build_fmu.model_description import (
 )
 from build_fmu.variables import VariableTable, build_table
 from seakeep_model.errors import SeakeepError
+from seakeep_model.strip.database import DOF_NAMES
 
 FMU_SRC = Path(__file__).resolve().parents[1] / "fmu_src"
 CORE_SOURCES = ("sk_instance.c", "sk_integrator.c", "sk_excitation.c")
@@ -70,7 +71,7 @@ def _documentation(model, table: VariableTable, name: str, fmi_version: int) -> 
         f"<td>{start(v)}</td><td>{html.escape(v.description)}</td></tr>" for v in table.variables)
     rad = (model.info or {}).get("radiation", {})
     fits = "\n".join(
-        f"<tr><td>{p.get('i')}-{p.get('j')}</td><td>{p.get('order')}</td>"
+        f"<tr><td>{DOF_NAMES[p['i']]}-{DOF_NAMES[p['j']]}</td><td>{p.get('order')}</td>"
         f"<td>{p.get('error', float('nan')):.3g}</td><td>{p.get('passivity_enforced')}</td></tr>"
         for p in rad.get("pairs", []))
     info = html.escape(json.dumps({k: v for k, v in (model.info or {}).items()

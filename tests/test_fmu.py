@@ -129,12 +129,13 @@ def test_regular_wave_steady_state_matches_frequency_domain(fmus, db, heading):
         assert abs(c - rao[j]) < 0.02 * abs(rao[j]), (name, c, rao[j])
 
 
-def test_cs_and_me_agree(fmus):
+@pytest.mark.parametrize("version", [2, 3])
+def test_cs_and_me_agree(fmus, version):
     """Model Exchange (FMPy's CVode) and Co-Simulation (internal SDIRK2) give the same motion
     within 1 % of its range (different integrators and tolerances)."""
     start = {"wave.amplitude": 1.0, "wave.omega": 0.7, "wave.heading": 135.0}
-    cs = run(fmus[3], stop=40.0, start=start)
-    me = run(fmus[3], fmi_type="ModelExchange", stop=40.0, start=start)
+    cs = run(fmus[version], stop=40.0, start=start)
+    me = run(fmus[version], fmi_type="ModelExchange", stop=40.0, start=start)
     for name in ("motion.heave", "motion.roll", "motion.pitch"):
         assert np.max(abs(cs[name] - me[name])) < 0.01 * np.ptp(cs[name])
 

@@ -280,3 +280,45 @@ def test_rounded_step_sizes_are_not_split(built):
 
     ref, late = decay(0.0), decay(1.0e4)
     assert np.max(abs(late - ref)) < 1e-9 * np.ptp(ref)
+
+
+def test_speed_change_keeps_the_wave_continuous(built):
+    """ship.speed changing at t1 rebases the travelled distance X(t): the elevation at the
+    origin is a cos(k X cos mu - w t) with X = U (t - t1) after the change (earth-fixed wave
+    seen from the moving ship), continuous at t1; 1e-9 m for rounding."""
+    a, w, mu, u, t1 = 1.5, 0.7, 150.0, 8.0, 3.0
+    k = w**2 / 9.81
+    f = Fmu2(built).init(wave__amplitude=a, wave__omega=w, wave__heading=mu)
+    f.steps(0.0, 30, 0.1)
+    f.set(ship__speed=u)
+    t = t1 + 0.1 * np.arange(1, 41)
+    zeta = f.steps(t1, 40, 0.1, names=("wave.elevation",))[:, 0]
+    expect = a * np.cos(k * u * (t - t1) * np.cos(np.radians(mu)) - w * t)
+    assert np.max(abs(zeta - expect)) < 1e-9
+
+
+def test_fmi3_state_round_trip(built):
+    path, md, unzipped = built[3]
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = FMU3Slave(guid=md.guid, unzipDirectory=unzipped,
+                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="s3")
+    fmu.instantiate()
+    fmu.enterInitializationMode()
+    fmu.setFloat64([vr["wave.amplitude"], vr["wave.omega"]], [1.0, 0.6])
+    fmu.exitInitializationMode()
+
+    def steps(t0):
+        out = []
+        for i in range(20):
+            fmu.doStep(t0 + 0.1 * i, 0.1)
+            out.append(fmu.getFloat64([vr["motion.heave"], 0]))
+        return np.array(out)
+
+    steps(0.0)
+    blob = fmu.serializeFMUState(fmu.getFMUState())
+    first = steps(2.0)
+    fmu.setFMUState(fmu.deserializeFMUState(blob))
+    assert np.array_equal(first, steps(2.0))
+    assert first[-1, 1] == pytest.approx(4.0)   # value reference 0 is time
+    fmu.terminate()
+    fmu.freeInstance()
