@@ -4,15 +4,18 @@
                                           [--no-capytaine] [--json]
 
 Strip theory: 60 wave frequencies x 13 headings (0..180 deg) x 3 speeds (Fn 0, 0.15, 0.3).
-Timed separately: the 2-D section hydrodynamics (computed once on a frequency grid,
-seakeep_model.sections) and the strip integrals + excitation + coupled solve
-(seakeep_model.strip). Goal: total under 2 s.
+Best of 3 runs (the machine is shared). Timed separately: the 2-D section hydrodynamics
+(computed once on a frequency grid, seakeep_model.sections) and the strip integrals +
+excitation + coupled solve (seakeep_model.strip). Goal: total under 2 s.
 
 Capytaine (optional; `pip install capytaine` into .venv, NOT a project dependency) solves
 the same hull (a Wigley mesh of about --capytaine-panels panels) at zero speed for the same
 60 frequencies and 13 headings (radiation in 6 dofs + diffraction); the bench reports the
 ratio of its time to the strip-theory time for the zero-speed table and for the whole
-table. If Capytaine is not importable the bench says so and reports the strip time alone.
+table, and the median relative difference of a few coefficients (strip vs panel code, a
+plausibility check: strip theory is expected to differ most in low-frequency heave/pitch
+added mass, where 3-D effects matter). If Capytaine is not importable the bench says so
+and reports the strip time alone.
 """
 
 from __future__ import annotations
@@ -27,7 +30,7 @@ import numpy as np
 N_OMEGA, HEADINGS, FROUDE = 60, np.arange(0.0, 181.0, 15.0), (0.0, 0.15, 0.3)
 
 
-def strip_times(hull_name: str) -> dict:
+def strip_times(hull_name: str, repeats: int = 3) -> dict:
     from seakeep_model.hull import load_hull
     from seakeep_model.strip.build import encounter_range
     from seakeep_model.strip.model import strip_model
@@ -39,18 +42,24 @@ def strip_times(hull_name: str) -> dict:
     omega = scale * np.linspace(0.6, 6.0, N_OMEGA)
     speed = np.array(FROUDE) * math.sqrt(hull.g * hull.length)
     lo, hi = encounter_range(omega, HEADINGS, speed, hull.g)
-    t0 = time.perf_counter()
-    ship = ship_from_hull(hull, np.geomspace(0.98 * min(lo, omega[0]), 1.02 * hi, 100))
-    t1 = time.perf_counter()
-    model = strip_model(ship, roll_damping=None)
-    ds = solve_rao(model, omega, HEADINGS, speed)
-    t2 = time.perf_counter()
-    solve_rao(model, omega, HEADINGS, speed[:1])
-    t3 = time.perf_counter()
+    best = {"sections_s": math.inf, "strip_s": math.inf, "strip_zero_speed_s": math.inf}
+    for _ in range(repeats):  # best of `repeats`: the machine is shared
+        t0 = time.perf_counter()
+        ship = ship_from_hull(hull, np.geomspace(0.98 * min(lo, omega[0]), 1.02 * hi, 100))
+        t1 = time.perf_counter()
+        model = strip_model(ship, roll_damping=None)
+        ds = solve_rao(model, omega, HEADINGS, speed)
+        t2 = time.perf_counter()
+        solve_rao(model, omega, HEADINGS, speed[:1])
+        t3 = time.perf_counter()
+        for key, dt in (("sections_s", t1 - t0), ("strip_s", t2 - t1),
+                        ("strip_zero_speed_s", t3 - t2)):
+            best[key] = min(best[key], dt)
     return {"hull": hull.name, "stations": len(hull.sections), "omega": omega,
             "n_cases": int(ds["rao"].shape[0] * ds["rao"].shape[1] * ds["rao"].shape[2]),
-            "sections_s": t1 - t0, "strip_s": t2 - t1, "total_s": t2 - t0,
-            "zero_speed_total_s": (t1 - t0) + (t3 - t2), "hull_obj": hull}
+            **best, "total_s": best["sections_s"] + best["strip_s"],
+            "zero_speed_total_s": best["sections_s"] + best["strip_zero_speed_s"],
+            "repeats": repeats, "hull_obj": hull}
 
 
 def wigley_mesh(length: float, beam: float, draft: float, n_panels: int):
@@ -76,23 +85,59 @@ def wigley_mesh(length: float, beam: float, draft: float, n_panels: int):
     return mesh
 
 
-def capytaine_time(hull, omega: np.ndarray, n_panels: int) -> dict:
+def capytaine_time(hull, omega: np.ndarray, n_panels: int) -> tuple[dict, object]:
+    """Capytaine run time (and its result Dataset) at zero speed, about the origin."""
     import capytaine as cpt
     import xarray as xr
 
     cpt.set_logging("ERROR")
     mesh = wigley_mesh(hull.length, hull.beam, hull.draft, n_panels)
-    cog = (0.0, 0.0, -float(hull.cog[2]))
-    body = cpt.FloatingBody(mesh=mesh, dofs=cpt.rigid_body_dofs(rotation_center=cog),
+    cog = (0.0, 0.0, -float(hull.cog[2]))          # Capytaine: z up, y to port
+    body = cpt.FloatingBody(mesh=mesh, dofs=cpt.rigid_body_dofs(rotation_center=(0, 0, 0)),
                             center_of_mass=cog, mass=hull.mass)
     test = xr.Dataset(coords={"omega": omega, "wave_direction": -np.deg2rad(HEADINGS),
                               "radiating_dof": list(body.dofs), "water_depth": [np.inf],
                               "rho": [hull.rho]})
     solver = cpt.BEMSolver()
     t0 = time.perf_counter()
-    solver.fill_dataset(test, body, progress_bar=False)
+    res = solver.fill_dataset(test, body, progress_bar=False)
     return {"capytaine_s": time.perf_counter() - t0, "panels": mesh.nb_faces,
-            "version": cpt.__version__}
+            "version": cpt.__version__}, res
+
+
+def agreement(hull, omega: np.ndarray, res) -> dict:
+    """Median |strip - Capytaine| / |Capytaine| over omega of a few coefficients, zero speed.
+
+    Axis conversion: Capytaine's y (port) and sway are minus DESIGN's; its roll, pitch and
+    heave (z up) are: roll same sign, heave and pitch opposite (so A33, A55 and A24 * -1).
+    Capytaine's wave_direction beta = -mu.
+    """
+    from seakeep_model.strip.build import strip_model_for
+
+    model = strip_model_for(hull, "stf", (0.5 * omega[0], 1.5 * omega[-1]), roll_damping=None)
+    a, b = model.matrices(omega, 0.0)
+    f, _ = model.excitation(omega, HEADINGS, np.array([0.0]))
+    am, bd, ex = res["added_mass"], res["radiation_damping"], res["excitation_force"]
+
+    def rad(c, i, o):
+        return c.sel(radiating_dof=i, influenced_dof=o).values
+
+    def med(x, y):
+        return float(np.median(np.abs(x - y) / np.abs(y)))
+
+    h180, h90 = int(np.argmin(np.abs(HEADINGS - 180))), int(np.argmin(np.abs(HEADINGS - 90)))
+    return {
+        "A33": med(a[:, 2, 2], rad(am, "Heave", "Heave")),
+        "B33": med(b[:, 2, 2], rad(bd, "Heave", "Heave")),
+        "A55": med(a[:, 4, 4], rad(am, "Pitch", "Pitch")),
+        "A22": med(a[:, 1, 1], rad(am, "Sway", "Sway")),
+        "A44": med(a[:, 3, 3], rad(am, "Roll", "Roll")),
+        "A24": med(a[:, 1, 3], -rad(am, "Sway", "Roll")),
+        "|F3| head": med(np.abs(f[0, h180, :, 2]),
+                         np.abs(ex.isel(wave_direction=h180).sel(influenced_dof="Heave").values)),
+        "|F4| beam": med(np.abs(f[0, h90, :, 3]),
+                         np.abs(ex.isel(wave_direction=h90).sel(influenced_dof="Roll").values)),
+    }
 
 
 def main() -> int:
@@ -116,8 +161,10 @@ def main() -> int:
             if not hull.name.startswith("wigley"):
                 report["capytaine"] = "comparison meshes the Wigley form only"
             else:
-                cap = capytaine_time(hull, omega, args.capytaine_panels)
+                cap, cap_res = capytaine_time(hull, omega, args.capytaine_panels)
                 report.update(cap)
+                report["median_relative_difference_vs_capytaine"] = agreement(hull, omega,
+                                                                              cap_res)
                 report["ratio_capytaine_over_strip_zero_speed"] = (
                     cap["capytaine_s"] / res["zero_speed_total_s"])
                 report["ratio_capytaine_over_strip_full_table"] = (
