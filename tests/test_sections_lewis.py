@@ -84,3 +84,16 @@ def test_closed_forms_agree_with_the_multipole_series(h, sigma):
     assert lim.a44 == pytest.approx(roll_added_inertia_inf(fit, RHO), rel=2e-3)
     low = solve_lewis(fit, np.array([1e-3]), RHO, G)       # K T = 1e-7
     assert low.a22[0] == pytest.approx(sway_added_mass_zero(fit, RHO), rel=2e-3)
+
+
+def test_lewis_forms_are_wall_sided_and_box_like_ones_dip_below_the_keel():
+    """dy/dtheta = 0 at the waterline for every Lewis form; sigma -> 1 at B/2T = 2 gives
+    a3 < -(1 - a1)/9 and a bottom deeper than the centreline draft."""
+    for h, sigma in ((1.0, 0.6), (2.0, 0.9), (0.6, 0.8)):
+        fit = fit_lewis(2 * h, 1.0, sigma)
+        y, _ = fit.contour(np.array([0.5 * math.pi - 1e-4, 0.5 * math.pi]))
+        assert abs(y[1] - y[0]) < 1e-7                    # O(dtheta^2): vertical tangent
+        assert fit.max_depth == pytest.approx(1.0, abs=1e-9)
+    box = fit_lewis(4.0, 1.0, 1.0)
+    assert box.valid and box.a3 < -(1 - box.a1) / 9
+    assert box.max_depth > 1.01

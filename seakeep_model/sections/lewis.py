@@ -12,6 +12,12 @@ P = (4 sigma/pi)(1 - c^2) + c^2:  (P + 3) a3^2 + 2 P a3 + (P - 1) = 0,
 a3 = (-P + sqrt(3 - 2 P)) / (P + 3)   (the root giving the circle a1 = a3 = 0 at H = 1,
 sigma = pi/4; Journee's C1 = P + 3).
 
+Every Lewis form meets the waterline vertically (dy/dtheta = 0 at theta = pi/2: wall-sided)
+and crosses the centreplane horizontally. Box-like forms (sigma -> 1) with
+a3 < -(1 - a1)/9 have a bottom that dips below the keel point off the centreline
+(`LewisFit.max_depth` > T); they are admissible (the classic Lewis practice) but fit a box
+poorly, which `lewis_deviation` measures and compute_sections(method="auto") uses.
+
 Admissibility (a fit is refused with a reason):
   * no real root (3 - 2P < 0: sigma too large for this H),
   * the map is not conformal in |zeta| > 1 (a root of zeta^4 + a1 zeta^2 - 3 a3 outside the
@@ -61,6 +67,13 @@ class LewisFit:
     def half_beam_draft_ratio(self) -> float:
         """H = B/(2T)."""
         return self.beam / (2.0 * self.draft)
+
+    @property
+    def max_depth(self) -> float:
+        """Deepest point of the contour, m: = draft unless the bottom dips below the keel
+        point off the centreline (box-like forms with a3 < -(1 - a1)/9)."""
+        _, z = self.contour(np.linspace(0.0, 0.5 * math.pi, 721))
+        return float(z.max())
 
     def contour(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(y, z) of the contour at mapping angles theta (rad; 0 keel, pi/2 waterline), m."""
