@@ -52,16 +52,16 @@ def _linear_response(model, w, force, speed, params=None):
 def test_regular_wave_steady_state_equals_frequency_domain_at_zero_speed(model, db):
     w = db.omega_e[40]  # 0.72 rad/s, on the database grid (no interpolation in the reference)
     mu = 150.0  # bow-quartering: all six modes excited
-    ds = simulate(model, 400.0, 0.1, waves=regular_wave(1.0, w, mu), ramp_time=60.0)
+    ds = simulate(model, 330.0, 0.1, waves=regular_wave(1.0, w, mu), ramp_time=60.0)
     force = model.excitation.interpolate([w], [mu], 0.0)[0]
     ref = harmonic_response(db, w, force)
     t = ds.time.values
-    sel = t >= 300.0
+    sel = t >= 270.0
     for k, dof in enumerate(DOF_NAMES):
         z = _harmonic_fit(t[sel], ds[f"motion.{dof}"].values[sel], w)
         # 2 %: SDIRK2 at w h = 0.07 errs by ~(w h)^2/12 ~ 4e-4 in amplitude and phase, the
         # kernels are exact rationals, and the remaining 1-2 orders of magnitude cover the
-        # transient of the lightly damped roll and of sway/yaw (no restoring) at t >= 300 s
+        # transient of the lightly damped roll and of sway/yaw (no restoring) at t >= 270 s
         assert abs(z - ref[k]) <= 0.02 * abs(ref[k]), dof
     # relative motion at the bow = local wave + its vertical displacement
     r = ds["point.bow.relative_motion"].values
@@ -76,14 +76,14 @@ def test_regular_wave_at_speed_equals_the_linear_model(model, db):
     # the spring keeps the (physically) directionally unstable sway-yaw of strip theory at
     # speed from growing out of round-off; the reference linearisation includes it too
     spring = {"model.spring.period_s": 100.0}
-    ds = simulate(model, 300.0, 0.05, waves=comps, speed=speed, ramp_time=50.0, params=spring)
+    ds = simulate(model, 260.0, 0.1, waves=comps, speed=speed, ramp_time=50.0, params=spring)
     force = model.excitation.interpolate([w], [mu], speed)[0]
     ref = _linear_response(model, w_e, force, speed, spring)
     t = ds.time.values
-    sel = t >= 220.0
+    sel = t >= 200.0
     for k in (0, 2, 4):  # head seas: surge, heave, pitch
         z = _harmonic_fit(t[sel], ds[f"motion.{DOF_NAMES[k]}"].values[sel], w_e)
-        # 2 %: (w_e h)^2/12 ~ 1e-3 at w_e = 0.95, dt 0.05, plus transient residue
+        # 2 %: (w_e h)^2/12 ~ 8e-3 at w_e = 0.95, dt 0.1, plus transient residue
         assert abs(z - ref[k]) <= 0.02 * abs(ref[k]), DOF_NAMES[k]
 
 
@@ -133,9 +133,9 @@ def test_irregular_sea_is_the_superposition_of_component_responses(model):
 
     comps = synthesize_components("jonswap", hs=3.0, tp=9.0, direction_deg=160.0, n=25,
                                   seed=4, duration=600.0)
-    ds = simulate(model, 360.0, 0.1, waves=comps, ramp_time=60.0)
+    ds = simulate(model, 330.0, 0.1, waves=comps, ramp_time=60.0)
     t = ds.time.values
-    sel = t >= 300.0
+    sel = t >= 270.0
     forces = model.excitation.interpolate(comps.omega, comps.heading_deg, 0.0)
     heave = np.zeros(sel.sum())
     for i in range(len(comps.omega)):

@@ -7,9 +7,10 @@ Alexander (1977) with gamma = 1 - 1/sqrt(2):
 
 order 2, L-stable and stiffly accurate (x_{n+1} is the last stage), so the fast radiation
 poles and a large co-simulation step are damped instead of ringing; both stages share the
-matrix I - h gamma J, which is factorised once per step with J = ode_jac_x at the step start
-(simplified Newton; the model is linear apart from the roll quadratic damping and the
-actuator clips, so one or two iterations converge). This is the scheme the FMU's C runtime
+matrix I - h gamma J, J = ode_jac_x (simplified Newton; the model is linear apart from the
+roll quadratic damping and the actuator clips, so one or two iterations converge). The LU
+factorisation is kept from step to step while the speed is unchanged and Newton converges
+within three iterations, and refreshed otherwise. This is the scheme the FMU's C runtime
 uses. "radau" runs scipy.integrate.solve_ivp(method="Radau") with the CasADi Jacobian, as a
 tight-tolerance reference.
 
@@ -206,23 +207,32 @@ def _sdirk2(model, build, p, x, times, newton_tol) -> np.ndarray:
     out = np.empty((len(times), model.nx))
     out[0] = x
     eye = np.eye(model.nx)
+    lu = None
+    lu_speed = None
     for step in range(len(times) - 1):
-        lu = scipy.linalg.lu_factor(eye - h * GAMMA * np.asarray(jac(x, u_stage[step, 0], p)))
-        base = x
+        speed = u_stage[step, 0, 0]
+        if lu is None or speed != lu_speed:
+            lu = scipy.linalg.lu_factor(eye - h * GAMMA * np.asarray(jac(x, u_stage[step, 0], p)))
+            lu_speed = speed
         ks = []
+        slow = False
         for stage in range(2):
-            known = base if stage == 0 else x + h * (1.0 - GAMMA) * ks[0]
-            z = known.copy()  # stage value X = known + h gamma k
+            known = x if stage == 0 else x + h * (1.0 - GAMMA) * ks[0]
+            z = known + h * GAMMA * ks[0] if stage else known.copy()  # X = known + h gamma k
+            iterations = 0
             for _ in range(20):
+                iterations += 1
                 k = np.asarray(f(z, u_stage[step, stage], p)).ravel()
-                res = z - known - h * GAMMA * k
-                dz = scipy.linalg.lu_solve(lu, -res)
+                dz = scipy.linalg.lu_solve(lu, -(z - known - h * GAMMA * k))
                 z = z + dz
                 if np.linalg.norm(dz) <= newton_tol * (1.0 + np.linalg.norm(z)):
                     break
             else:
                 raise SeakeepError(f"simulate: Newton did not converge at t = {times[step]:g} s")
+            slow = slow or iterations > 3
             ks.append((z - known) / (h * GAMMA))
+        if slow:
+            lu = None  # the frozen Jacobian is too far off: refresh it next step
         x = z
         out[step + 1] = x
     return out
