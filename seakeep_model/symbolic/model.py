@@ -150,6 +150,7 @@ class ModelOptions:
     speed_terms: "fitted" (speed terms as fitted displacement-driven memories, the default)
     or "high-frequency" (their high-frequency limits only); speed_fit: a pre-fitted
     SpeedStateSpace for "fitted".
+    depth: water depth, m (inf = deep), passed to the runtime for the wave numbers.
     """
 
     fins: FinOptions | None = None
@@ -161,6 +162,7 @@ class ModelOptions:
     radiation: RadiationStateSpace | None = None
     speed_terms: str = "fitted"
     speed_fit: SpeedStateSpace | None = None
+    depth: float = float("inf")
     fit_tol: float = DEFAULT_TOL
     fit_max_order: int = DEFAULT_MAX_ORDER
     fit_threshold: float = DEFAULT_THRESHOLD
@@ -185,7 +187,8 @@ class ModelOptions:
                                    x=float(r.position[0]), z=float(r.position[2]),
                                    max_angle=float(r.max_angle))
         points = {k: tuple(float(c) for c in v) for k, v in getattr(hull, "points", {}).items()}
-        values = {"fins": fins, "rudder": rudder, "points": points}
+        values = {"fins": fins, "rudder": rudder, "points": points,
+                  "depth": float(getattr(hull, "depth", float("inf")))}
         values.update(overrides)
         return cls(**values)
 
@@ -496,6 +499,9 @@ def build_model(db: HydroDatabase, options: ModelOptions | None = None) -> Symbo
         "fin_saturation": "hard clip",
         "points": {k: list(v) for k, v in points.items()},
         "database": db.name,
+        "g": float(db.g),
+        "rho": float(db.rho),
+        "depth": float(opt.depth),
         "source": db.source,
     }
     return SymbolicModel(
