@@ -128,6 +128,17 @@ def test_database_packs_the_same_equations_as_the_rao_solver(wigley):
         db.damping_at(0.0)[j] + db.viscous_damping) + db.restoring
     x = np.linalg.solve(z, f[0, :, 0, :].T).T
     np.testing.assert_allclose(x, ds["rao"].values[0, :, 0, :], rtol=1e-9, atol=1e-14)
+    # at speed: in beam seas we = w for any U, so the U and U^2 terms of the database
+    # must give the solver's equations at the same grid frequency
+    u = 5.0
+    db_u = hydro_database(hull, model=wigley, heading_deg=[90.0], speed=[u])
+    ds_u = solve_rao(wigley, [w], [90.0], [u])
+    f_u, _ = wigley.excitation(np.array([w]), np.array([90.0]), np.array([u]))
+    z_u = -w**2 * (db_u.mass_matrix + db_u.added_mass_at(u)[j]) + 1j * w * (
+        db_u.damping_at(u)[j] + db_u.viscous_damping) + db_u.restoring
+    np.testing.assert_allclose(np.linalg.solve(z_u, f_u[0, 0, 0]), ds_u["rao"].values[0, 0, 0],
+                               rtol=1e-9, atol=1e-14)
+    assert np.any(db_u.added_mass[1] != 0) and np.any(db_u.damping[1] != 0)
     # zero-speed added mass and damping are symmetric (reciprocity)
     np.testing.assert_allclose(db.added_mass[0], np.swapaxes(db.added_mass[0], 1, 2),
                                rtol=1e-10, atol=1e-6)
