@@ -145,6 +145,11 @@ def test_section_with_beam_but_no_draft_is_rejected():
     draft[4] = 0.0
     with pytest.raises(SeakeepError, match=r"station 4 .*beam .* draft 0"):
         StripShip(**{**ship.__dict__, "draft": draft, "beam": beam})
+    # ... and the reverse: zero beam under a nonzero draft (a section that is not dry)
+    beam, draft = ship.beam.copy(), ship.draft.copy()
+    beam[7] = 0.0
+    with pytest.raises(SeakeepError, match=r"station 7 \(x = -15 m\) has beam 0 m and draft"):
+        StripShip(**{**ship.__dict__, "draft": draft, "beam": beam})
 
 
 @pytest.mark.parametrize("bad", [np.array([0.0, 1.0]), np.array([-1.0, 1.0]),
