@@ -71,17 +71,17 @@ def test_deep_section_sway_force_acts_below_the_waterline():
 
 
 def test_lewis_and_frank_agree_through_the_api():
-    """Lewis-shaped offsets: both methods, within the 2 % of the Frank discretisation, and
-    the roll lever within 0.03 T."""
+    """Lewis-shaped offsets: both methods, within 1 % (Frank discretisation, measured
+    < 0.3 %), and the roll lever within 0.01 T."""
     sec = _lewis_section(8.0, 4.0, 0.8)
     a = compute_sections([sec], OMEGA, RHO, G, method="lewis")
     b = compute_sections([sec], OMEGA, RHO, G, method="frank")
     assert a.method == ("lewis",) and b.method == ("frank",)
     for name in ("a33", "b33", "a22", "b22", "a44"):
         x, y = getattr(a, name), getattr(b, name)
-        assert np.max(np.abs(x - y)) < 0.02 * np.max(np.abs(x)), name
-    assert np.max(np.abs(a.l_eta - b.l_eta)) < 0.03 * 4.0
-    assert b.a33_inf[0] == pytest.approx(a.a33_inf[0], rel=2e-2)
+        assert np.max(np.abs(x - y)) < 0.01 * np.max(np.abs(x)), name
+    assert np.max(np.abs(a.l_eta - b.l_eta)) < 0.01 * 4.0
+    assert b.a33_inf[0] == pytest.approx(a.a33_inf[0], rel=5e-3)
 
 
 def test_identical_sections_give_identical_rows():

@@ -34,9 +34,9 @@ def _lewis_offsets(h: float, sigma: float, t: float = 1.0):
     (0.6, 0.8, "deep"),
 ])
 def test_frank_agrees_with_multipoles_on_lewis_shapes(h, sigma, label):
-    """Same contour, two methods. Tolerance 2 % of each coefficient's largest value over
-    omega^2 B/2g = 0.1-2: 60 constant-strength panels, error ~ 1/N (measured 0.2-1.5 %;
-    2.3 % at 40 panels, 1.1 % at 80)."""
+    """Same contour, two methods. Tolerance 1 % of each coefficient's largest value over
+    omega^2 B/2g = 0.1-2: 60 panels Richardson-extrapolated with 30 (measured 0.01-0.6 %,
+    the largest on the dimpled-keel rectangle-like form; without extrapolation 0.5-1.5 %)."""
     fit, y, z = _lewis_offsets(h, sigma)
     om = np.sqrt(np.array([0.1, 0.5, 1.0, 2.0]) * G / h)
     m = solve_lewis(fit, om, RHO, G)
@@ -46,29 +46,30 @@ def test_frank_agrees_with_multipoles_on_lewis_shapes(h, sigma, label):
         names += ["a44", "b44", "a42", "b42"]
     for name in names:
         ref = getattr(m, name)
-        assert np.max(np.abs(getattr(f, name) - ref)) < 0.02 * np.max(np.abs(ref)), (label,
+        assert np.max(np.abs(getattr(f, name) - ref)) < 0.01 * np.max(np.abs(ref)), (label,
                                                                                       name)
 
 
 def test_frank_infinite_frequency_agrees_with_multipoles():
-    """phi = 0 on the surface; tolerance 2 %: 60 panels, midpoint rule (measured 0.5-1.5 %
-    high)."""
+    """phi = 0 on the surface; tolerance 0.5 %: the panel error after extrapolation plus the
+    0.1 % truncation of the multipole a22 (measured 0.05-0.2 %)."""
     fit, y, z = _lewis_offsets(2.0, 0.9)
     a = solve_frank_infinite(y, z, RHO)
     b = solve_lewis_infinite(fit, RHO)
     for name in ("a33", "a22", "a42", "a44"):
-        assert getattr(a, name) == pytest.approx(getattr(b, name), rel=2e-2), name
+        assert getattr(a, name) == pytest.approx(getattr(b, name), rel=5e-3), name
 
 
 def test_frank_energy_relation_and_reciprocity():
-    """b = rho g^2 Abar^2/omega^3; A24 = A42. Tolerance 2 %: the two routes differ by the
-    panel discretisation error (measured 1.4 % on this dimpled-keel form, 0.5 % on others)."""
+    """b = rho g^2 Abar^2/omega^3; A24 = A42. Tolerance 0.5 %: the two routes differ by the
+    panel discretisation error (measured 0.1 % on this dimpled-keel form, 0.02-0.08 % on
+    others; 1.4 % without the extrapolation)."""
     _, y, z = _lewis_offsets(1.0, 0.95)
     om = np.sqrt(np.array([0.2, 0.8, 1.5]) * G)
     f = solve_frank(y, z, om, RHO, G)
-    assert f.b33 == pytest.approx(RHO * G**2 * f.heave_wave_ratio**2 / om**3, rel=2e-2)
-    assert f.b22 == pytest.approx(RHO * G**2 * f.sway_wave_ratio**2 / om**3, rel=2e-2)
-    assert f.a24 == pytest.approx(f.a42, rel=2e-2)
+    assert f.b33 == pytest.approx(RHO * G**2 * f.heave_wave_ratio**2 / om**3, rel=5e-3)
+    assert f.b22 == pytest.approx(RHO * G**2 * f.sway_wave_ratio**2 / om**3, rel=5e-3)
+    assert f.a24 == pytest.approx(f.a42, rel=5e-3)
 
 
 def test_irregular_frequencies_of_a_rectangle_and_their_removal():
@@ -89,7 +90,7 @@ def test_irregular_frequencies_of_a_rectangle_and_their_removal():
 def test_lid_removes_the_circle_irregular_frequency():
     """Half-immersed circle, heave, at the plain method's first irregular frequency
     (measured K R = 1.829; the rectangle estimate 1.713 is a lower bound): the plain result
-    is badly off the multipole value, the lid result within 3 %."""
+    is badly off the multipole value, the lid result within 1 %."""
     fit, y, z = _lewis_offsets(1.0, math.pi / 4)
     kr = np.linspace(1.80, 1.86, 31)
     om = np.sqrt(kr * G)
@@ -99,7 +100,7 @@ def test_lid_removes_the_circle_irregular_frequency():
     err_plain = np.max(np.abs(plain.a33 - ref.a33)) / np.max(ref.a33)
     err_lid = np.max(np.abs(lid.a33 - ref.a33)) / np.max(ref.a33)
     assert err_plain > 0.2
-    assert err_lid < 0.03
+    assert err_lid < 0.01
     assert irregular_wavenumbers(2.0, 1.0)[0] < 1.829
 
 

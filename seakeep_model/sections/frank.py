@@ -16,6 +16,9 @@ integrated over a panel in closed form (s ln s - s for the logs, the antiderivat
 A = -(F + ln u)/K for F, the exponential exactly), and so are their normal derivatives; the
 self-induced normal velocity is +pi (fluid side). Neumann conditions at the panel midpoints,
 forces by the midpoint rule. Far field: the radiated-wave amplitude ratio per unit motion.
+Panels are cosine-spaced in arc length between the corners of the offsets (kept as
+vertices). The error of this constant-strength scheme is ~ c/N, so results are Richardson-
+extrapolated from N = 60 and N/2 panels (0.05-0.6 % from the multipoles on Lewis shapes).
 
 Irregular frequencies. A plain source distribution fails where the interior (sloshing-type)
 problem of the section has an eigenfrequency; for a rectangle B x T these are
@@ -31,7 +34,9 @@ range (tested up to K B/2 = 6: no condition-number spikes, coefficients within 2
 multipoles through the plain method's irregular frequencies). A lid reaching the hull
 (span 1) spoils the accuracy near the waterline corner (5-10 % at 40 panels), hence the
 span 0.7. `lid=False` gives the plain Frank method (tests, comparison).
-Cost: about 10-15 ms per frequency for 60 panels (scipy exp1 on ~2e4 complex points).
+Cost: about 10-15 ms per frequency (60 + 30 panels, scipy exp1 on ~3e4 complex points);
+more than 48 frequencies are solved at 48 and spline-interpolated (see solve_frank), so a
+section at 200 frequencies costs about 0.5 s.
 omega -> inf: the same panels with G = ln|w - w0| - ln|w + conj(w0)| (phi = 0 on the surface).
 """
 
@@ -231,11 +236,19 @@ def _geometry(y: np.ndarray, z: np.ndarray, n_panels: int) -> _Geometry:
     return _Geometry(verts, mid, length, normal, lid, lid_mid, n_i)
 
 
+_FIELDS = ("a33", "b33", "a22", "b22", "a42", "b42", "a24", "b24", "a44", "b44",
+           "heave_wave_ratio", "sway_wave_ratio")
+
+
 def solve_frank(y: np.ndarray, z: np.ndarray, omega: np.ndarray, rho: float, g: float,
                 n_panels: int = N_PANELS, lid: bool = True,
-                max_direct: int | None = N_FREQ_DIRECT) -> FrankResult:
+                max_direct: int | None = N_FREQ_DIRECT,
+                richardson: bool = True) -> FrankResult:
     """Added mass and damping of the wetted contour (y, z) (from wetted_contour) over omega.
 
+    richardson: the constant-strength panel error is ~ c/N (measured), so the result is the
+    extrapolation 2 F(N) - F(N/2) (cost +25 %): against the multipoles on Lewis shapes the
+    error drops from 0.5-1.5 % to 0.05-0.6 % at N = 60 (boxes: 0.3-1 % -> 0.1-0.35 %).
     With more than `max_direct` frequencies (and the lid on, so that the curves are smooth)
     the panels are solved at max_direct frequencies geometrically spaced over the range and
     every coefficient is interpolated by a cubic spline in ln omega (measured error below
@@ -244,7 +257,18 @@ def solve_frank(y: np.ndarray, z: np.ndarray, omega: np.ndarray, rho: float, g: 
     """
     omega = np.asarray(omega, dtype=float)
     if lid and max_direct is not None and omega.size > max_direct:
-        return _interpolated(y, z, omega, rho, g, n_panels, max_direct)
+        return _interpolated(y, z, omega, rho, g, n_panels, max_direct, richardson)
+    fine = _solve_panels(y, z, omega, rho, g, n_panels, lid)
+    if not richardson:
+        return fine
+    coarse = _solve_panels(y, z, omega, rho, g, max(n_panels // 2, 4), lid)
+    fields = {name: 2.0 * getattr(fine, name) - getattr(coarse, name) for name in _FIELDS}
+    return FrankResult(omega=omega, condition=fine.condition, **fields)
+
+
+def _solve_panels(y: np.ndarray, z: np.ndarray, omega: np.ndarray, rho: float, g: float,
+                  n_panels: int, lid: bool) -> FrankResult:
+    """One panel solution (no extrapolation, no interpolation)."""
     k = omega**2 / g
     geo = _geometry(y, z, n_panels)
     nb = geo.mid.size
@@ -289,14 +313,13 @@ def solve_frank(y: np.ndarray, z: np.ndarray, omega: np.ndarray, rho: float, g: 
 
 
 def _interpolated(y: np.ndarray, z: np.ndarray, omega: np.ndarray, rho: float, g: float,
-                  n_panels: int, n_nodes: int) -> FrankResult:
+                  n_panels: int, n_nodes: int, richardson: bool) -> FrankResult:
     lo, hi = float(omega.min()), float(omega.max())
     nodes = np.geomspace(lo, hi, n_nodes)
-    r = solve_frank(y, z, nodes, rho, g, n_panels, True, None)
+    r = solve_frank(y, z, nodes, rho, g, n_panels, True, None, richardson)
     x, xq = np.log(nodes), np.log(omega)
     fields = {}
-    for name in ("a33", "b33", "a22", "b22", "a42", "b42", "a24", "b24", "a44", "b44",
-                 "heave_wave_ratio", "sway_wave_ratio", "condition"):
+    for name in (*_FIELDS, "condition"):
         fields[name] = CubicSpline(x, getattr(r, name), axis=0)(xq)
     return FrankResult(omega=omega, **fields)
 
@@ -318,8 +341,19 @@ def _far_field(geo: _Geometry, k: np.ndarray, sign: float, lid: bool) -> np.ndar
 
 
 def solve_frank_infinite(y: np.ndarray, z: np.ndarray, rho: float,
-                         n_panels: int = N_PANELS) -> FrankInfinite:
-    """omega -> inf added masses by the close-fit panels (phi = 0 on the free surface)."""
+                         n_panels: int = N_PANELS, richardson: bool = True) -> FrankInfinite:
+    """omega -> inf added masses by the close-fit panels (phi = 0 on the free surface),
+    Richardson-extrapolated from N and N/2 panels like solve_frank."""
+    fine = _infinite_panels(y, z, rho, n_panels)
+    if not richardson:
+        return fine
+    coarse = _infinite_panels(y, z, rho, max(n_panels // 2, 4))
+    return FrankInfinite(**{name: 2.0 * getattr(fine, name) - getattr(coarse, name)
+                            for name in ("a33", "a22", "a42", "a44")})
+
+
+def _infinite_panels(y: np.ndarray, z: np.ndarray, rho: float, n_panels: int
+                     ) -> FrankInfinite:
     geo = _geometry(y, z, n_panels)
     length = geo.length[None, :]
     pot_b, dn_b = (x * length for x in _log_terms(geo.mid, geo.normal, geo.verts, 0))
