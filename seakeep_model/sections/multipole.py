@@ -142,10 +142,12 @@ def _lstsq(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     scale = np.where(scale > 0.0, scale, 1.0)
     q, r = np.linalg.qr(a / scale)
     bb = np.broadcast_to(b, (a.shape[0],) + b.shape).astype(complex)
-    x = np.linalg.solve(r, np.conj(np.swapaxes(q, 1, 2)) @ bb)
+    # einsum rather than batched @: these matrices are tiny and BLAS threading only costs
+    x = np.linalg.solve(r, np.einsum("wpi,wpr->wir", np.conj(q), bb))
     x = x / np.swapaxes(scale, 1, 2)
     bnorm = np.linalg.norm(bb, axis=1)
-    res = np.linalg.norm(a @ x - bb, axis=1) / np.where(bnorm > 0.0, bnorm, 1.0)
+    res = (np.linalg.norm(np.einsum("wpi,wir->wpr", a, x) - bb, axis=1)
+           / np.where(bnorm > 0.0, bnorm, 1.0))
     return x, res
 
 
@@ -174,8 +176,9 @@ def solve_lewis(fit: LewisFit, omega: np.ndarray, rho: float, g: float,
         axis=2)
     x3, res3 = _lstsq(a_mat, col.normals[3][:, None])
     # integral of phi n3 ds: source by quadrature, multipoles from precomputed moments
-    mom = (pot0.T @ wn[3])[None, :] + km[:, None] * (pot1.T @ wn[3])[None, :]   # (W, N)
-    f33 = -2.0 * rho * ((g0_q @ wn[3]) * x3[:, 0, 0] + np.sum(mom * x3[:, 1:, 0], axis=1))
+    mom = (wn[3] @ pot0)[None, :] + km[:, None] * (wn[3] @ pot1)[None, :]   # (W, N)
+    src3 = np.einsum("wp,p->w", g0_q, wn[3])
+    f33 = -2.0 * rho * (src3 * x3[:, 0, 0] + np.sum(mom * x3[:, 1:, 0], axis=1))
 
     # sway and roll (antisymmetric)
     _, _, dn0, dn1 = _multipole_parts(col.zeta, fit, nm, False)
@@ -187,8 +190,8 @@ def solve_lewis(fit: LewisFit, omega: np.ndarray, rho: float, g: float,
     xa, resa = _lstsq(a_mat, rhs)
 
     def force(i: int) -> np.ndarray:
-        m = (pot0.T @ wn[i])[None, :] + km[:, None] * (pot1.T @ wn[i])[None, :]
-        src = (d0_q @ wn[i])[:, None] * xa[:, 0, :]
+        m = (wn[i] @ pot0)[None, :] + km[:, None] * (wn[i] @ pot1)[None, :]
+        src = np.einsum("wp,p->w", d0_q, wn[i])[:, None] * xa[:, 0, :]
         return -2.0 * rho * (src + np.sum(m[:, :, None] * xa[:, 1:, :], axis=1))
 
     f2 = force(2)   # sway force due to (sway, roll)
