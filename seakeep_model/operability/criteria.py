@@ -287,10 +287,17 @@ def _criterion(item: Any, source: str, i: int) -> Criterion:
               f"{_suggest(str(quantity), QUANTITIES)}")
     stats, units, needs_point = RULES[quantity]
     statistic = item.get("statistic", stats[0] if len(stats) == 1 else None)
+    if statistic is None:
+        _fail(source, where, f"key 'statistic': required for {quantity}; one of "
+              f"{', '.join(stats)}")
     if statistic not in stats:
         _fail(source, where, f"key 'statistic': {statistic!r} is not valid for {quantity}; "
               f"expected one of {', '.join(stats)}")
-    unit = item.get("unit", next(iter(units)) if len(units) == 1 else None)
+    default_unit = {"probability": "1", "per_hour": "1/h"}.get(
+        statistic, next(iter(units)) if len(units) == 1 else None)
+    unit = item.get("unit", default_unit)
+    if unit is None:
+        _fail(source, where, f"key 'unit': required for {quantity}; one of {', '.join(units)}")
     if unit not in units:
         _fail(source, where, f"key 'unit': {unit!r} is not valid for {quantity}; expected one of "
               f"{', '.join(units)}")
