@@ -172,7 +172,7 @@ def open_client(scheduler, workers: int | None):
         if n < 1:
             raise SeakeepError(f"--workers {n}: need at least 1 worker")
         cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                               dashboard_address=None, silence_logs=logging.ERROR)
+                               dashboard_address=":0", silence_logs=logging.ERROR)
         return Client(cluster), cluster
     if not isinstance(scheduler, str) or "://" not in scheduler:
         raise SeakeepError(f"scheduler {scheduler!r}: expected 'serial', 'local' or an address "
