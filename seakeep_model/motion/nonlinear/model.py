@@ -1,0 +1,549 @@
+"""Large-amplitude heave-pitch (Chu 1963) with nonlinear roll, as one CasADi SymbolicModel.
+
+Reference: W.-H. Chu, "A Preliminary Analysis of Nonlinear Coupled Pitching and Heaving Motions
+in Regular Waves", Schiffstechnik 10 (1963) (notes: shared/reference/
+nonlinear_heave_pitch_and_roll_periods.md, part B). Written in the DESIGN axes (x forward,
+z down, origin O midship in the calm waterplane); Chu's x' points aft (x_Chu = -x), heave and
+pitch signs are the same (heave + down, pitch + bow up).
+
+Coordinates q = (Z, theta, phi): earth-vertical heave of O (+ down), pitch (+ bow up), roll
+(+ starboard down); surge, sway and yaw are not modelled (the ship moves at the steady speed
+U = ship.speed). A body point (x, z) is at earth X = x cos(theta) + z sin(theta) forward and
+depth D = Z - x sin(theta) + z cos(theta).
+
+Wave: one regular deep-water wave, inputs wave.amplitude a, wave.omega w, wave.heading mu
+(deg, 180 head seas), k = w^2/g, zeta(X) = a cos(psi), psi = k X cos(mu) - wave.phase, with
+the state wave.phase' = w - k U cos(mu) (= w_e; start 0). This is DESIGN's
+zeta = a cos(k(x cos mu + y sin mu) - w t + eps) at y = 0 with eps = 0, the travelled distance
+in the phase (a speed change keeps the phase continuous). Sectional forces use the centreline
+elevation (exact in head and following seas; in oblique seas the variation across the beam is
+neglected).
+
+Per strip x_i, per time step (tables.py for the section functions):
+* local immersion h_i = (Z + zeta(X_i) - x_i sin(theta)) / cos(theta), the height of the
+  local surface above the design waterline along the section's z axis; the surface point is
+  found by one fixed-point pass of Chu's implicit (7)+(8): X_i = x_i cos(theta) - h0 sin(theta)
+  with h0 from zeta(x_i cos(theta)). Keel emerges when h_i < -draft_i (bow emergence: A = b =
+  m' = 0 there).
+* buoyancy (hydrostatic pressure rho g D integrated over the wetted volume up to the local
+  surface, with the dynamic pressure integrated as a volume force below): vertical force
+      f_B = -rho g A(h),   pitch moment rho g (x cos(theta) A + sin(theta) S)
+  (Chu's (5)/(10): the free-surface "lid" terms cancel between his F_B and F_w, see below).
+* Froude-Krylov dynamic part ("impulsive pressure", Chu's (12)/(13)): the pressure
+  p_w = rho g zeta e^{-k D} (Smith effect) as a volume force -grad p_w: vertical
+      f_FK = rho g k zeta(X_i) e^{-k (Z - x sin theta)} G_i,  G_i = int int e^{-k cos(theta) z} dA
+  with G_i = sum_n (-k cos(theta) z_scale)^n / n! M_n(h_i) (moment series, N = 14 terms; the
+  horizontal variation of the wave across a tilted section, Chu's sin(k z sin alpha) part, is
+  neglected). In long waves (k -> 0) f_B + f_FK -> -rho g x (area below the actual surface).
+  Sign audit (notes B.12): with Chu's surface-integral F_w = -rho g zeta int e^{-kD} dy over
+  the wetted contour, his buoyancy must carry the lid term +rho g zeta b (zeta up): only then
+  does F_B + F_w equal the volume form above (tests/test_nonlinear_heave_pitch.py).
+* apparent mass in momentum form (Chu's (14)-(20)): the strip force along the body z axis
+  f_m = -(d/dt - U d/dx)(m' w) with the relative velocity
+      w = Z' cos(theta) - x theta' + U sin(theta) - v_w,
+  v_w the wave orbital velocity along body z at the section (Smith factor of the section:
+  the contour average F1/b of e^{-kD}, as the linear strip theory's diffraction), and
+      m'(x, h, w_r) = a33_inf(x, h) * a33(x, w_r) / a33_inf(x, 0):
+  the immersion dependence of the infinite-frequency ("reflected body", Lewis/close-fit)
+  added mass, scaled at each station to the 2-D added mass at the representative frequency
+  w_r = |w_e| of the input wave (clamped to the table), or the parameter
+  model.hydro.omega_ref when wave.omega = 0. The d/dx part is integrated by parts (end terms
+  at the first and last station: zero for a hull whose end sections are dry; the transom
+  term otherwise). The acceleration terms give the added-mass matrix
+  [[cos^2 s0, -cos s1], [-cos s1, s2]] (Chu's s0, s1, s2 with x' = -x).
+  Chu's momentum form is not energy conserving when m' changes with immersion (it loses
+  1/2 dm'/dt w^2, the impact loss of slamming); the parameter model.added_mass.energy_form = 1
+  adds the terms that turn it into the Lagrangian (energy-conserving) form.
+* radiation damping (the paper neglects wave-making damping, "conservative"; here a default-on
+  option, parameter model.radiation_damping = 1): f_d = -b'(x, h, w_r) w with
+  b' = a33_inf(x, h) * b33(x, w_r) / a33_inf(x, 0), the 2-D damping of the ordinary strip
+  method at the representative frequency on the relative velocity (so the diffraction damping
+  is included). It is exact for steady regular waves, approximate in transients.
+* forward speed: U sin(theta) in w, the convective operator (Munk moment U int m' w dx, end
+  terms). Thrust, profile drag (Chu's (22)-(25)), friction and surge are not modelled (apply
+  force.external.m for a thrust/drag moment).
+* rigid body: mass matrix [[m, -m X_G], [-m X_G, I_O]] with X_G = x_G cos + z_G sin,
+  I_O = I_yy,G + m (x_G^2 + z_G^2), the centripetal term m (z_G cos - x_G sin) theta'^2 in
+  heave, weight m g at G.
+* roll: I' phi'' = -m g [GZ(phi) + (GM(t) - GM_0) sin(phi)] - B1 phi' - Bq |phi'| phi' + K_ext,
+  GZ(phi) the hull's calm-water GZ curve (fixed trim; as a cubic B-spline of its integral
+  Pi(phi), GZ = Pi'), GM(t) = BM + z_G - z_B of the instantaneous wetted sections
+  (I_T = sum b(h_i)^3 / 12, the volume and centroid of the wetted sections), GM_0 its calm
+  value: the crest/trough passage along the hull varies GM and drives parametric roll. The
+  potential m g (GM - GM_0)(1 - cos phi) also acts on heave and pitch (its gradient), so the
+  heave-pitch-roll system stays conservative in calm water. I' = I_xx,G + A44 about G at the
+  roll natural frequency (sections, zero speed). B1, Bq from the hull's decay-test
+  extinction coefficients a, b (dphi = a phi + b phi^2 per swing): B1 = (2/pi) I' a w_phi,
+  Bq = (3/4) I' b (equal energy per cycle; Tasai), or a fraction of critical; bilge keels
+  are not converted here (set the parameters). Roll has no direct wave excitation in this
+  model (head/following seas: none by symmetry): it is excited parametrically and by
+  force.external.k; roll does not feed back on the heave-pitch added mass.
+
+Slamming and deck events at the forefoot (the station nearest 0.1 L aft of the forward
+perpendicular, Ochi) and the bow (forward perpendicular or the hull point 'bow'):
+outputs slam.keel_immersion = h + draft at the forefoot (< 0: keel emerged),
+slam.relative_velocity = dh/dt there (+ = entering), slam.pressure = the flat-plate
+pressure at the keel, Chu (38) at y = 0: rho (dw/dt b/2 + 1/2 db/dh dh/dt w),
+event.bow_emergence = 1 while the forefoot keel is out of the water, event.slamming = 1 while
+the keel is within model.slamming.band of re-entry (0 <= keel immersion < band) entering
+faster than model.slamming.threshold (default Ochi's 0.093 sqrt(g L): 12 ft/s at 520 ft),
+event.green_water = 1 while the relative bow motion h_bow exceeds the bow freeboard.
+The runtime (or `events.count_events`) counts rising edges and peaks. Per station,
+section.<i>.load is the hydrodynamic loading per unit length along body z (N/m, + down:
+buoyancy + Froude-Krylov + apparent mass + damping, Chu's (36a-c)); add the inertia
+m_s(x)(g cos(theta) - a_z'(x)) of your mass distribution for bending.
+
+Tables are cubic B-splines (casadi.interpolant "bspline"): the area, first moment, width and
+added mass are C1 or C2 in h, so Newton's Jacobian is continuous except where the section
+itself has a corner (flat keel, deck edge).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+
+import casadi as ca
+import numpy as np
+import scipy.interpolate
+
+from seakeep_model.errors import SeakeepError
+from seakeep_model.motion.excitation import ExcitationTable
+from seakeep_model.motion.nonlinear.tables import N_MOMENTS, ImmersionTables, build_tables
+from seakeep_model.motion.radiation import RadiationStateSpace
+from seakeep_model.symbolic.model import SymbolicModel, Variable
+
+OCHI_FACTOR = 0.093   # threshold re-entry velocity / sqrt(g L) (Ochi 1964: 12 ft/s at 520 ft)
+
+
+@dataclass(frozen=True)
+class NonlinearOptions:
+    """Options of build_nonlinear_model.
+
+    speed: start value of ship.speed (m/s). omega_ref: representative frequency for the added
+    mass and damping when no wave is given (rad/s; None: the heave natural frequency).
+    radiation_damping: start value of the switch (1 on, 0 off). slamming_threshold: m/s (None:
+    Ochi's 0.093 sqrt(g L)). slamming_band: m (None: 5 % of the forefoot draft).
+    roll_linear, roll_quadratic: roll damping (None: from the hull's [roll_damping]).
+    gz_max_deg: the GZ table spans +-gz_max_deg (GZ = 0 beyond: capsized).
+    n_fine, n_coarse: immersion grid steps T/n (geometry, added mass). tables: prebuilt.
+    """
+
+    speed: float = 0.0
+    omega_ref: float | None = None
+    radiation_damping: float = 1.0
+    slamming_threshold: float | None = None
+    slamming_band: float | None = None
+    roll_linear: float | None = None
+    roll_quadratic: float | None = None
+    gz_max_deg: float = 80.0
+    n_fine: int = 48
+    n_coarse: int = 14
+    tables: ImmersionTables | None = None
+
+
+@dataclass
+class NonlinearModel:
+    """What build gives: the SymbolicModel plus diagnostics (CasADi functions of (x, u, p)).
+
+    strips: per-station (S, 8) columns h, A, S, b, f_B, f_FK, f_m + f_d (z'), m'.
+    energy: total mechanical energy (J; exact only in calm water at U = 0).
+    """
+
+    model: SymbolicModel
+    tables: ImmersionTables
+    strips: ca.Function
+    energy: ca.Function
+    info: dict = field(default_factory=dict)
+
+
+def _bspline(name: str, grid: np.ndarray, values: np.ndarray) -> ca.Function:
+    """1-D cubic B-spline interpolant of values (n_out, G) on grid (G,) (outputs stacked)."""
+    v = np.asarray(values, dtype=float).reshape(-1, len(grid))
+    return ca.interpolant(name, "bspline", [np.asarray(grid, float)], v.T.ravel().tolist())
+
+
+def _clamp(v, lo: float, hi: float):
+    return ca.fmin(ca.fmax(v, lo), hi)
+
+
+def _roll_data(hull, tb: ImmersionTables, gm0: float, opt: NonlinearOptions):
+    """(I', w_phi, B1, Bq, source) for roll about G."""
+    zg = float(hull.cog[2])
+    a44g = tb.a44 - 2 * zg * tb.a24 + zg**2 * tb.a22      # (S, W) about G (sections' signs)
+    a44g_tot = tb.weights @ a44g                          # (W,)
+    ixx = float(hull.inertia[0, 0])
+    c44 = hull.mass * hull.g * gm0
+    if c44 <= 0:
+        raise SeakeepError(f"nonlinear roll: GM = {gm0:.4g} m must be > 0")
+    w = math.sqrt(c44 / (ixx + a44g_tot[-1]))
+    for _ in range(30):
+        w = math.sqrt(c44 / (ixx + float(np.interp(w, tb.omega, a44g_tot))))
+    inertia = ixx + float(np.interp(w, tb.omega, a44g_tot))
+    rd = getattr(hull, "roll_damping", None)
+    b1 = bq = 0.0
+    src = "none"
+    if rd is not None:
+        if rd.extinction_a is not None or rd.extinction_b is not None:
+            a, b = float(rd.extinction_a or 0.0), float(rd.extinction_b or 0.0)
+            b1, bq = 2 / math.pi * inertia * a * w, 0.75 * inertia * b
+            src = f"extinction a={a:g}, b={b:g}"
+        elif rd.fraction_of_critical is not None:
+            b1 = 2 * float(rd.fraction_of_critical) * math.sqrt(c44 * inertia)
+            src = f"{rd.fraction_of_critical:g} of critical"
+        elif rd.bilge_keels is not None:
+            src = "bilge keels not converted: set model.roll_damping.*"
+    if opt.roll_linear is not None:
+        b1, src = float(opt.roll_linear), "options"
+    if opt.roll_quadratic is not None:
+        bq, src = float(opt.roll_quadratic), "options"
+    return inertia, w, b1, bq, src
+
+
+def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearModel:
+    """The nonlinear heave-pitch-roll model of `hull` (a Hull or a built-in name/path)."""
+    if isinstance(hull, str):
+        from seakeep_model.hull import load_hull
+
+        hull = load_hull(hull)
+    opt = options or NonlinearOptions()
+    if not math.isinf(getattr(hull, "depth", math.inf)):
+        raise SeakeepError("nonlinear model: deep water only (hull depth is finite)")
+    tb = opt.tables or build_tables(hull, opt.n_fine, opt.n_coarse)
+    rho, g = float(hull.rho), float(hull.g)
+    m = float(hull.mass)
+    xg, zg = float(hull.cog[0]), float(hull.cog[2])
+    i_o = float(hull.inertia[1, 1]) + m * (xg**2 + zg**2)
+    length = float(hull.length)
+    xs, wq = tb.x, tb.weights
+    n_st = len(xs)
+    ha_lo, ha_hi = float(tb.h_am[0]), float(tb.h_am[-1])
+    w_lo, w_hi = float(tb.omega[0]), float(tb.omega[-1])
+    a0 = tb.a33_inf0
+    has0 = a0 > 1e-9 * max(float(a0.max()), 1e-300)
+    kappa = np.where(has0[:, None], tb.a33 / np.where(has0, a0, 1.0)[:, None], 1.0)
+    beta = np.where(has0[:, None], tb.b33 / np.where(has0, a0, 1.0)[:, None], 0.0)
+    f_kappa = _bspline("nl_kappa", tb.omega, kappa)
+    f_beta = _bspline("nl_beta", tb.omega, beta)
+    hs = ca.SX.sym("h")
+    hsc = _clamp(hs, float(tb.h[0]), float(tb.h[-1]))
+    f_geo = []
+    for i in range(n_st):
+        spline = _bspline(f"nl_geo{i}", tb.h, np.vstack([tb.q[i], tb.moments[i, 2:]]))
+        geo_i = spline(hsc)
+        q_i = geo_i[0] + float(tb.a_full[i]) * (hs - hsc)   # fully submerged: linear
+        a_i = ca.jacobian(q_i, hs)
+        f_geo.append(ca.Function(f"nl_section{i}", [hs],
+                                 [q_i, a_i, ca.jacobian(a_i, hs), geo_i[1:]]))
+    f_am = [_bspline(f"nl_am{i}", tb.h_am, tb.a33_inf[i][None, :]) for i in range(n_st)]
+    zs = tb.z_scale
+
+    # GZ: spline of its integral Pi, GZ = Pi'
+    phi_max = math.radians(opt.gz_max_deg)
+    deg = np.linspace(0.0, opt.gz_max_deg, int(round(opt.gz_max_deg / 2.0)) + 1)
+    gz_half = np.asarray(hull.gz(deg), dtype=float)
+    phis = np.radians(np.concatenate([-deg[:0:-1], deg]))
+    gzs = np.concatenate([-gz_half[:0:-1], gz_half])
+    pi_vals = scipy.interpolate.CubicSpline(phis, gzs).antiderivative()(phis)
+    pi_vals -= pi_vals[len(deg) - 1]
+    f_pi = _bspline("nl_gz_potential", phis, pi_vals[None, :])
+
+    # ---- variables -------------------------------------------------------------------
+    dofs = ("heave", "pitch", "roll")
+    mu_ = ("m", "rad", "rad")
+    states = [Variable(f"motion.{d}", u, f"{d} (earth-vertical heave of the origin, + down)"
+                       if d == "heave" else f"{d} angle", 0.0, "local")
+              for d, u in zip(dofs, mu_, strict=True)]
+    states += [Variable(f"velocity.{d}", u + "/s", f"{d} velocity", 0.0, "local")
+               for d, u in zip(dofs, mu_, strict=True)]
+    states += [Variable("wave.phase", "rad", "phase of the regular wave at the origin: "
+                        "w t - k x_s cos(mu) (zeta_0 = a cos(-phase))", 0.0, "local")]
+    inputs = [
+        Variable("ship.speed", "m/s", "ship speed ahead", float(opt.speed), "input"),
+        Variable("wave.amplitude", "m", "regular wave amplitude (0 = none)", 0.0, "input",
+                 min=0.0),
+        Variable("wave.omega", "rad/s", "regular wave frequency (0 = none)", 0.0, "input",
+                 min=0.0),
+        Variable("wave.heading", "deg", "regular wave heading mu (180 head seas)", 180.0,
+                 "input"),
+        Variable("force.external.z", "N", "external vertical force at the origin (+ down)",
+                 0.0, "input"),
+        Variable("force.external.k", "N.m", "external roll moment", 0.0, "input"),
+        Variable("force.external.m", "N.m", "external pitch moment (+ bow up)", 0.0, "input"),
+    ]
+    omega_ref = float(opt.omega_ref) if opt.omega_ref else None
+    # calm-water GM from the tables (consistent with the model's GM(t))
+    j0 = int(np.argmin(np.abs(tb.h)))
+    a_c = tb.moments[:, 0, j0]
+    vol0 = float(wq @ a_c)
+    zb0 = float(wq @ tb.moments[:, 1, j0]) * zs / vol0
+    gm0 = float(wq @ tb.b_exact[:, j0] ** 3) / 12.0 / vol0 + zg - zb0
+    inertia_r, w_phi, b1, bq, roll_src = _roll_data(hull, tb, gm0, opt)
+    if omega_ref is None:
+        c33 = rho * g * float(wq @ tb.b_exact[:, j0])
+        a33 = float(wq @ a0)
+        omega_ref = math.sqrt(c33 / (m + a33))
+        for _ in range(20):
+            a33 = float(wq @ (np.array([np.interp(omega_ref, tb.omega, r) for r in tb.a33])))
+            omega_ref = math.sqrt(c33 / (m + a33))
+    i_ff = int(np.argmin(np.abs(xs - (xs[-1] - 0.1 * length))))
+    bow = getattr(hull, "points", {}).get("bow") if getattr(hull, "points", None) else None
+    x_bow = float(bow[0]) if bow is not None else float(xs[-1])
+    fb_bow = float(-bow[2]) if bow is not None else float(hull.moulded_depth - hull.draft)
+    thr = opt.slamming_threshold if opt.slamming_threshold is not None else \
+        OCHI_FACTOR * math.sqrt(g * length)
+    band = opt.slamming_band if opt.slamming_band is not None else 0.05 * float(tb.draft[i_ff])
+    params = [
+        Variable("model.radiation_damping", "1", "strip-theory radiation damping on (1) / off "
+                 "(0, Chu's assumption)", float(opt.radiation_damping), "parameter", "tunable",
+                 0.0, 1.0),
+        Variable("model.added_mass.energy_form", "1", "0: Chu's momentum form d/dt(m'w); "
+                 "1: energy-conserving (Lagrangian) form", 0.0, "parameter", "tunable", 0.0, 1.0),
+        Variable("model.hydro.omega_ref", "rad/s", "frequency of the added mass and damping "
+                 "when wave.omega = 0", float(omega_ref), "parameter", "tunable", 0.0),
+        Variable("model.roll_damping.linear", "N.m.s/rad", "linear roll damping B1",
+                 float(b1), "parameter", "tunable", 0.0),
+        Variable("model.roll_damping.quadratic", "N.m.s2/rad2", "quadratic roll damping Bq",
+                 float(bq), "parameter", "tunable", 0.0),
+        Variable("model.roll.inertia", "kg.m2", "virtual roll inertia about G (I_xx + A44)",
+                 float(inertia_r), "parameter", "tunable", 0.0),
+        Variable("model.roll.wave_gm", "1", "GM variation in waves on (1) / off (0)", 1.0,
+                 "parameter", "tunable", 0.0, 1.0),
+        Variable("model.slamming.threshold", "m/s", "re-entry velocity threshold of a slam "
+                 "(Ochi 0.093 sqrt(g L))", float(thr), "parameter", "tunable", 0.0),
+        Variable("model.slamming.band", "m", "keel-immersion band of the slamming flag",
+                 float(band), "parameter", "tunable", 0.0),
+    ]
+
+    # ---- symbols ---------------------------------------------------------------------
+    x = ca.SX.sym("x", 7)
+    u = ca.SX.sym("u", len(inputs))
+    p = ca.SX.sym("p", len(params))
+    ui = {v.name: u[k] for k, v in enumerate(inputs)}
+    pi = {v.name: p[k] for k, v in enumerate(params)}
+    zz, th, ph = x[0], x[1], x[2]
+    zd, thd, phd = x[3], x[4], x[5]
+    wph = x[6]
+    speed = ui["ship.speed"]
+    amp, om = ui["wave.amplitude"], ui["wave.omega"]
+    mu = ui["wave.heading"] * (math.pi / 180.0)
+    k = om**2 / g
+    kc = k * ca.cos(mu)
+    omega_e = om - kc * speed
+    w_rep = ca.if_else(om > 0, _clamp(ca.fabs(omega_e), w_lo, w_hi),
+                       _clamp(pi["model.hydro.omega_ref"], w_lo, w_hi))
+    kap = f_kappa(w_rep)
+    bet = f_beta(w_rep)
+    c, s = ca.cos(th), ca.sin(th)
+    pos = ca.vertcat(zz, th, wph)
+    posd = ca.vertcat(zd, thd, omega_e)
+
+    def zeta_at(xe):
+        return amp * ca.cos(kc * xe - wph)
+
+    cols = {n: [] for n in ("h", "A", "S", "b", "fB", "fFK", "fm", "mp", "w", "Gk", "hd",
+                            "wdot", "acc")}
+    qz = qt = 0.0                           # generalized forces (non-acceleration part)
+    s0 = s1 = s2 = 0.0
+    t_fluid = 0.0
+    i_t = vol = mom1 = 0.0
+    ends = {}
+    for i in range(n_st):
+        xi, wi = float(xs[i]), float(wq[i])
+        h0 = (zz + zeta_at(xi * c) - xi * s) / c
+        xe = xi * c - h0 * s
+        zeta = zeta_at(xe)
+        h = (zz + zeta - xi * s) / c
+        qv, area, width, geo_hi = f_geo[i](h)
+        first = qv - h * area
+        # Froude-Krylov depth attenuation: G = int int exp(-k cos(th) z) dA by the moment series
+        kz = -k * c * zs
+        mom = [area, first / zs] + [geo_hi[n - 2] for n in range(2, N_MOMENTS + 1)]
+        big_g = 0.0
+        term = 1.0
+        for n in range(N_MOMENTS + 1):
+            big_g = big_g + term * mom[n]
+            term = term * kz / (n + 1)
+        r0 = zz - xi * s
+        decay = ca.exp(-k * r0)
+        f_b = -rho * g * area
+        f_fk = rho * g * k * zeta * decay * big_g
+        # Smith factor of the section (contour average of e^{-k D}), for the orbital velocity
+        f1 = width * ca.exp(k * c * h) - k * c * big_g
+        smith = _clamp(f1 / ca.fmax(width, 1e-6 * float(tb.a_full.max()) ** 0.5), 0.0,
+                       ca.exp(k * c * h))
+        psi = kc * xe - wph
+        v_w = amp * om * decay * smith * (ca.cos(mu) * ca.cos(psi) * s - ca.sin(psi) * c)
+        mp_inf = f_am[i](_clamp(h, ha_lo, ha_hi))
+        mprime = mp_inf * kap[i]
+        bprime = mp_inf * bet[i] * pi["model.radiation_damping"]
+        w_rel = zd * c - xi * thd + speed * s - v_w
+        mdot = ca.jtimes(mprime, pos, posd)
+        vdot = ca.jtimes(v_w, pos, posd)
+        hdot = ca.jtimes(h, pos, posd)
+        f_m = -(mprime * (-zd * thd * s + speed * c * thd - vdot) + w_rel * mdot) \
+            - bprime * w_rel
+        qz = qz + wi * (f_b + f_fk + c * f_m)
+        qt = qt + wi * (rho * g * (xi * c * area + s * first) - xi * c * f_fk - xi * f_m
+                        + speed * mprime * w_rel)
+        s0, s1, s2 = s0 + wi * mprime, s1 + wi * xi * mprime, s2 + wi * xi**2 * mprime
+        t_fluid = t_fluid + 0.5 * wi * mprime * w_rel**2
+        i_t = i_t + wi * width**3 / 12.0
+        vol = vol + wi * area
+        mom1 = mom1 + wi * first
+        if i in (0, n_st - 1):
+            ends[i] = mprime * w_rel
+        for key, val in (("h", h), ("A", area), ("S", first), ("b", width), ("fB", f_b),
+                         ("fFK", f_fk), ("fm", f_m), ("mp", mprime), ("w", w_rel),
+                         ("hd", hdot), ("wdot", vdot)):
+            cols[key].append(val)
+    # convective end terms (integration by parts of U d/dx (m' w))
+    x0, x1 = float(xs[0]), float(xs[-1])
+    qz = qz + speed * c * (ends[n_st - 1] - ends[0])
+    qt = qt - speed * (x1 * ends[n_st - 1] - x0 * ends[0])
+    # energy-conserving form: + sum m' w sin(th) th' (heave) + grad_q T_fluid
+    eform = pi["model.added_mass.energy_form"]
+    grad_t = ca.gradient(t_fluid, ca.vertcat(zz, th))
+    qz = qz + eform * (s * thd * sum(wq[i] * cols["mp"][i] * cols["w"][i] for i in range(n_st))
+                       + grad_t[0])
+    qt = qt + eform * grad_t[1]
+    # weight and rigid-body centripetal term
+    x_g = xg * c + zg * s
+    qz = qz + m * g + m * (zg * c - xg * s) * thd**2
+    qt = qt - m * g * x_g
+    # roll: GZ + GM variation; its potential also acts on heave and pitch
+    gm_t = i_t / vol + zg - mom1 / vol
+    dgm = pi["model.roll.wave_gm"] * (gm_t - gm0)
+    phc = _clamp(ph, -phi_max, phi_max)
+    pot = f_pi(phc)
+    gz = ca.jacobian(pot, ph)
+    v_c = m * g * dgm * (1 - ca.cos(ph))
+    grad_c = ca.gradient(v_c, ca.vertcat(zz, th))
+    qz = qz - grad_c[0] + ui["force.external.z"]
+    qt = qt - grad_c[1] + ui["force.external.m"]
+    k_roll = -m * g * (gz + dgm * ca.sin(ph)) - pi["model.roll_damping.linear"] * phd \
+        - pi["model.roll_damping.quadratic"] * ca.fabs(phd) * phd + ui["force.external.k"]
+    mass = ca.vertcat(ca.horzcat(m + c**2 * s0, -m * x_g - c * s1),
+                      ca.horzcat(-m * x_g - c * s1, i_o + s2))
+    acc = ca.solve(mass, ca.vertcat(qz, qt))
+    phdd = k_roll / pi["model.roll.inertia"]
+    xdot = ca.vertcat(zd, thd, phd, acc[0], acc[1], phdd, omega_e)
+
+    # ---- outputs ---------------------------------------------------------------------
+    # hydrodynamic generalized load (everything but weight, externals, rigid-body inertia)
+    a_hyd = ca.vertcat(ca.horzcat(c**2 * s0, -c * s1), ca.horzcat(-c * s1, s2)) @ acc
+    load_z = qz - m * g - m * (zg * c - xg * s) * thd**2 - ui["force.external.z"] - a_hyd[0]
+    load_m = qt + m * g * x_g - ui["force.external.m"] - a_hyd[1]
+    load_k = k_roll - ui["force.external.k"]
+    f_b_tot = sum(wq[i] * cols["fB"][i] for i in range(n_st))
+    f_fk_tot = sum(wq[i] * cols["fFK"][i] for i in range(n_st))
+    outputs, ys = [], []
+
+    def out(name, unit, desc, expr):
+        outputs.append(Variable(name, unit, desc, 0.0, "output"))
+        ys.append(expr)
+
+    for d, un, val in zip(dofs, mu_, (zz, th, ph), strict=True):
+        out(f"motion.{d}", un, f"{d}", val)
+    for d, un, val in zip(dofs, mu_, (zd, thd, phd), strict=True):
+        out(f"velocity.{d}", un + "/s", f"{d} velocity", val)
+    for d, un, val in zip(dofs, mu_, (acc[0], acc[1], phdd), strict=True):
+        out(f"acceleration.{d}", un + "/s2", f"{d} acceleration", val)
+    out("load.force.z", "N", "hydrodynamic vertical force (+ down)", load_z)
+    out("load.moment.k", "N.m", "hydrodynamic roll moment (restoring + damping)", load_k)
+    out("load.moment.m", "N.m", "hydrodynamic pitch moment (+ bow up)", load_m)
+    out("load.buoyancy.z", "N", "buoyancy to the local surface (+ down)", f_b_tot)
+    out("load.froude_krylov.z", "N", "Froude-Krylov dynamic force (+ down)", f_fk_tot)
+    out("wave.elevation.origin", "m", "wave elevation at the origin (+ up)", zeta_at(0.0))
+    out("roll.gm", "m", "instantaneous metacentric height GM(t)", gm_t)
+    out("roll.gz", "m", "righting lever GZ(phi) + (GM - GM0) sin(phi)",
+        gz + dgm * ca.sin(ph))
+    out("hull.wetted_volume", "m3", "instantaneous wetted volume", vol)
+    # forefoot / bow
+    hf = cols["h"][i_ff]
+    keel = hf + float(tb.draft[i_ff])
+    hfd = cols["hd"][i_ff]
+    wdot_ff = acc[0] * c - zd * thd * s - float(xs[i_ff]) * acc[1] + speed * c * thd \
+        - cols["wdot"][i_ff]
+    db_dh = ca.jacobian(cols["b"][i_ff], zz) * c      # dh/dZ = 1/cos
+    pressure = rho * (wdot_ff * cols["b"][i_ff] / 2 + 0.5 * db_dh * hfd * cols["w"][i_ff])
+    pressure = ca.if_else(keel > 0, pressure, 0.0)
+    hb = (zz + zeta_at(x_bow * c) - x_bow * s) / c
+    out("slam.keel_immersion", "m", f"forefoot (x = {xs[i_ff]:.4g} m) keel depth below the "
+        "local surface (< 0: emerged)", keel)
+    out("slam.relative_velocity", "m/s", "forefoot immersion rate (+ entering)", hfd)
+    out("slam.pressure", "Pa", "flat-plate keel pressure at the forefoot (Chu 38, y = 0)",
+        pressure)
+    out("bow.relative_motion", "m", f"local surface rise at the bow (x = {x_bow:.4g} m) "
+        "relative to the design waterline", hb)
+    out("event.bow_emergence", "1", "1 while the forefoot keel is out of the water",
+        ca.if_else(keel < 0, 1.0, 0.0))
+    out("event.slamming", "1", "1 while the forefoot keel re-enters faster than the threshold",
+        ca.if_else(ca.logic_and(ca.logic_and(keel >= 0, keel < pi["model.slamming.band"]),
+                                hfd > pi["model.slamming.threshold"]), 1.0, 0.0))
+    out("event.green_water", "1", "1 while the relative bow motion exceeds the freeboard",
+        ca.if_else(hb > fb_bow, 1.0, 0.0))
+    for i in range(n_st):
+        out(f"section.s{i:02d}.load", "N/m", f"hydrodynamic load per unit length along body z "
+            f"at x = {xs[i]:.4g} m (+ down)", cols["fB"][i] * c + cols["fFK"][i] * c
+            + cols["fm"][i] - cols["mp"][i] * (acc[0] * c - float(xs[i]) * acc[1]))
+    y = ca.vertcat(*ys)
+
+    ode = ca.Function("ode", [x, u, p], [xdot], ["x", "u", "p"], ["xdot"])
+    outf = ca.Function("out", [x, u, p], [y], ["x", "u", "p"], ["y"])
+
+    def jac(name, expr, wrt, wrt_name):
+        return ca.Function(name, [x, u, p], [ca.densify(ca.jacobian(expr, wrt))],
+                           ["x", "u", "p"], [f"d_{wrt_name}"])
+
+    strips = ca.Function("strips", [x, u, p], [ca.horzcat(*[ca.vertcat(*cols[n]) for n in (
+        "h", "A", "S", "b", "fB", "fFK", "fm", "mp")])], ["x", "u", "p"], ["strips"])
+    kin = 0.5 * ca.vertcat(zd, thd).T @ (
+        ca.vertcat(ca.horzcat(m, -m * x_g), ca.horzcat(-m * x_g, i_o)) + ca.vertcat(
+            ca.horzcat(c**2 * s0, -c * s1), ca.horzcat(-c * s1, s2))) @ ca.vertcat(zd, thd)
+    u_h = rho * g * sum(wq[i] * ((zz - float(xs[i]) * s) * cols["A"][i] + c * cols["S"][i])
+                        for i in range(n_st))
+    v_g = -m * g * (zz - xg * s + zg * c)
+    e_roll = 0.5 * pi["model.roll.inertia"] * phd**2 + m * g * (pot + dgm * (1 - ca.cos(ph)))
+    energy = ca.Function("energy", [x, u, p], [kin + u_h + v_g + e_roll], ["x", "u", "p"],
+                         ["E"])
+    no_rad = RadiationStateSpace(a=np.zeros((0, 0)), b=np.zeros((0, 6)), c=np.zeros((6, 0)),
+                                 fits=(), a_inf=np.zeros((6, 6)))
+    no_exc = ExcitationTable(omega=np.array([1.0]), heading_deg=np.array([0.0]),
+                             speed=np.array([0.0]), rao=np.zeros((1, 1, 1, 6), dtype=complex))
+    info = {
+        "model": "nonlinear heave-pitch-roll (Chu 1963 strip method, GZ roll)",
+        "database": hull.name,
+        "source": getattr(hull, "source", ""),
+        "points": {},
+        "stations": xs.tolist(),
+        "forefoot_station": i_ff, "forefoot_x": float(xs[i_ff]),
+        "bow_x": x_bow, "bow_freeboard": fb_bow,
+        "gm0": gm0, "roll_natural_frequency": w_phi, "roll_damping_source": roll_src,
+        "heave_natural_frequency": float(omega_ref) if opt.omega_ref is None else None,
+        "tables": {"immersion_step": float(tb.h[1] - tb.h[0]),
+                   "added_mass_step": float(tb.h_am[1] - tb.h_am[0]),
+                   "interpolation": "casadi bspline (cubic)", "moment_series": N_MOMENTS},
+        "wave": "one regular deep-water wave (wave.amplitude/.omega/.heading inputs)",
+        "added_mass": "a33_inf(x, h) (Lewis/close-fit) scaled to a33(x, |w_e|)",
+        "radiation_damping": "ordinary strip b33(x, |w_e|) on the relative velocity "
+                             "(default on; Chu neglects it)",
+        "g": g, "depth": math.inf,
+    }
+    values = dict(
+        states=tuple(states), inputs=tuple(inputs), parameters=tuple(params),
+        outputs=tuple(outputs), ode=ode,
+        ode_jac_x=jac("ode_jac_x", xdot, x, "x"), ode_jac_u=jac("ode_jac_u", xdot, u, "u"),
+        out=outf, out_jac_x=jac("out_jac_x", y, x, "x"), out_jac_u=jac("out_jac_u", y, u, "u"),
+        excitation=no_exc, radiation=no_rad, info=info)
+    # fields the linear model may add (e.g. its speed state space) are absent here: None
+    for f in dataclasses.fields(SymbolicModel):
+        values.setdefault(f.name, None)
+    sm = SymbolicModel(**values)
+    return NonlinearModel(model=sm, tables=tb, strips=strips, energy=energy, info=info)
+
+
+def build_nonlinear_model(hull, options: NonlinearOptions | None = None) -> SymbolicModel:
+    """The SymbolicModel of `build_nonlinear` (for the FMU builder and the simulator)."""
+    return build_nonlinear(hull, options).model
