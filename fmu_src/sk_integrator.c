@@ -21,7 +21,7 @@ int sk_sdirk_init(sk_sdirk *s, int n)
     memset(s, 0, sizeof *s);
     s->n = n;
     s->newton_max = 8;
-    s->rtol = 1e-10;
+    s->rtol = 1e-12;
     s->J = calloc(nn * nn, sizeof(double));
     s->M = calloc(nn * nn, sizeof(double));
     s->k1 = calloc(nn, sizeof(double));

@@ -14,7 +14,7 @@ typedef struct {
     double *J, *M, *k1, *k2, *Y, *r, *z;
     int *piv;
     int newton_max;       /* iterations per Jacobian (default 8) */
-    double rtol;          /* Newton convergence, relative to |Y| + nominal (default 1e-10) */
+    double rtol;          /* Newton: corrections relative to the stage terms (default 1e-12) */
     long n_steps, n_rhs, n_jac, n_lu;  /* statistics */
 } sk_sdirk;
 

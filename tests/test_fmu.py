@@ -15,29 +15,24 @@ import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
+from test_fmu_shared import synthetic_db, synthetic_fmus, synthetic_model
 
-from build_fmu import build_fmu
 from seakeep_model.motion.excitation import ExcitationTable
-from seakeep_model.symbolic import ModelOptions, build_model
-from seakeep_model.symbolic.synthetic import synthetic_database
-
-POINTS = {"bow": (45.0, 0.0, -5.0)}
 
 
 @pytest.fixture(scope="module")
 def db():
-    return synthetic_database()
+    return synthetic_db()
 
 
 @pytest.fixture(scope="module")
-def model(db):
-    return build_model(db, ModelOptions(points=POINTS))
+def model():
+    return synthetic_model()
 
 
 @pytest.fixture(scope="module")
-def fmus(model, tmp_path_factory):
-    d = tmp_path_factory.mktemp("fmu")
-    return {v: str(build_fmu(model, d / f"ship{v}.fmu", v)) for v in (2, 3)}
+def fmus():
+    return synthetic_fmus()
 
 
 def fd_response(db, omega: float, heading: float) -> np.ndarray:
@@ -188,3 +183,22 @@ def test_fmu_equals_python_time_domain_simulator(fmus, model):
     for name in ("motion.heave", "motion.roll", "motion.pitch", "motion.sway"):
         ref = py[name].values
         assert np.max(abs(fm[name] - ref)) < 1e-12 * np.ptp(ref), name
+
+
+def test_nonlinear_roll_damping_matches_python_simulator(fmus, model):
+    """Quadratic roll damping (the model's nonlinearity: Newton iterations really iterate) in
+    beam seas near roll resonance: the FMU equals the Python SDIRK2 simulator to 1e-7 of the
+    roll range (measured 8e-9: the Python simulator stops Newton at 1e-10 of the norm of the
+    whole state, which the radiation states dominate; the FMU per component at 1e-12), and
+    the damping halves the roll."""
+    from seakeep_model.motion.timedomain import regular_wave, simulate
+
+    b44q = 5.0e8   # N m s^2/rad^2: comparable to the linear roll damping at 0.05 rad/s
+    wave = {"wave.amplitude": 1.0, "wave.omega": 0.65, "wave.heading": 90.0}
+    fm = run(fmus[2], stop=60.0, step=0.05, output=["motion.roll"],
+             start={**wave, "model.roll_damping.quadratic": b44q})
+    lin = run(fmus[2], stop=60.0, step=0.05, output=["motion.roll"], start=wave)
+    py = simulate(model, 60.0, 0.05, waves=regular_wave(1.0, 0.65, 90.0),
+                  params={"model.roll_damping.quadratic": b44q})["motion.roll"].values
+    assert np.max(abs(fm["motion.roll"] - py)) < 1e-7 * np.ptp(py)
+    assert np.ptp(fm["motion.roll"][-400:]) < 0.6 * np.ptp(lin["motion.roll"][-400:])

@@ -19,24 +19,19 @@ from fmpy.fmi2 import (
     fmi2CallbackLoggerTYPE,
 )
 from fmpy.fmi3 import FMU3Slave
+from test_fmu_shared import synthetic_fmus
 
-from build_fmu import build_fmu
 from build_fmu.build import FMU_SRC, fmi_headers_dir
-from seakeep_model.symbolic import ModelOptions, build_model
-from seakeep_model.symbolic.synthetic import synthetic_database
 
 HAND_WRITTEN = ("sk_instance.c", "sk_integrator.c", "sk_excitation.c", "fmi2.c", "fmi3.c")
 
 
 @pytest.fixture(scope="module")
-def built(tmp_path_factory):
-    d = tmp_path_factory.mktemp("fmu_api")
-    model = build_model(synthetic_database(), ModelOptions(points={"bow": (45.0, 0.0, -5.0)}))
-    out = {}
-    for v in (2, 3):
-        path = build_fmu(model, d / f"ship{v}.fmu", v)
-        out[v] = (str(path), read_model_description(str(path)), extract(str(path)))
-    return out
+def built():
+    out = {v: (p, read_model_description(p), extract(p)) for v, p in synthetic_fmus().items()}
+    yield out
+    for _, _, unzipped in out.values():
+        shutil.rmtree(unzipped, ignore_errors=True)
 
 
 class Fmu2:
