@@ -4,7 +4,7 @@ the linear model against its own frequency-domain equations, static gains, root 
 import numpy as np
 import pytest
 
-from seakeep_model.analysis.eigen import modes, one_dof_oscillator, ship_mode
+from seakeep_model.analysis.eigen import modes, one_dof_oscillator, rigid_body_dofs, ship_mode
 from seakeep_model.analysis.linearize import (
     OperatingPoint,
     fin_moment_coefficient,
@@ -102,11 +102,13 @@ def test_one_dof_limit_eigenvalues_equal_the_analytic_oscillator(one_dof):
 
 
 def test_rigid_body_modes_are_flagged_not_reported_as_oscillations(one_dof):
-    found = modes(linearize(one_dof))
+    lin = linearize(one_dof)
+    found = modes(lin)
     rigid = [m for m in found if m.kind == "rigid-body"]
-    # surge position (free), sway and yaw position + velocity (no restoring, no damping): 5
-    assert len(rigid) == 5
-    assert {m.dominant for m in rigid} == {"surge", "sway", "yaw"}
+    assert [m.dominant for m in rigid] == ["surge", "sway", "yaw"]
+    # zero eigenvalues: surge position (its velocity is damped), sway and yaw position and
+    # velocity (no restoring, no damping): 5
+    assert rigid_body_dofs(lin) == (("surge", "sway", "yaw"), 5)
     assert all(np.isnan(m.natural_frequency) and m.period == np.inf for m in rigid)
     # surge velocity decays at b11 / (m + a11): an aperiodic mode, exact
     surge = [m for m in found if m.kind == "aperiodic"]
@@ -119,9 +121,9 @@ def test_rigid_body_modes_are_flagged_not_reported_as_oscillations(one_dof):
 def test_heave_with_memory_eigenvalues_are_the_roots_of_the_characteristic_polynomial():
     # heave kernel K(s) = sum k s / (s^2 + 2 z w0 s + w0^2) (exact rational, 2 terms): the
     # heave modes solve (m + A_inf) s^2 + (b + K(s)) s + c = 0; times Q(s) a degree-6
-    # polynomial. The fit recovers an exact rational nearly exactly.
+    # polynomial. Asked for a tight fit, the fit recovers the exact rational (order 4).
     db = one_dof_database(heave_kernel=True)
-    model = build_model(db)
+    model = build_model(db, ModelOptions(fit_tol=1e-9))
     fit = [f for f in model.radiation.fits if (f.i, f.j) == (2, 2)][0]
     assert fit.error < 1e-6
     terms = KERNELS[(2, 2)]

@@ -16,8 +16,10 @@ masses, Rn_ji = R_ji sqrt(m_j m_i), the peak of the mode's term |Rn|/|Re lambda|
 values. A mode is a "ship" mode when this exceeds SHIP_MODE_MAGNIFICATION.
 Rigid-body modes: surge, sway and yaw have no hydrostatic restoring, so A has eigenvalues at 0
 (position, and at zero speed velocity too, since the memory kernel has K(0) = 0). Eigenvalues
-with |lambda| < zero_tol are flagged kind = "rigid-body" and get no natural period or damping
-ratio (they are not oscillations; their eigenvectors are ill-conditioned Jordan vectors).
+with |lambda| < zero_tol are not listed as modes (they are not oscillations; their
+eigenvectors are ill-conditioned Jordan vectors); instead each DOF free of restoring (read
+from the null space of A) gets one entry of kind "rigid-body", with no natural period or
+damping ratio (rigid_body_dofs also gives the number of zero eigenvalues).
 Unstable modes (Re lambda > zero_tol) are flagged; at forward speed the strip-theory speed
 terms (Munk moment -U^2 A22 in yaw, U B22 sway-yaw coupling) can make the bare hull's sway-yaw
 motion unstable, since the model has no rudder or keel lift proportional to drift.
@@ -82,9 +84,47 @@ def dof_masses(lin: LinearModel) -> np.ndarray:
     return np.diag(np.linalg.inv(inv)).copy()
 
 
+def static_stiffness(lin: LinearModel) -> np.ndarray:
+    """(6, 6) the restoring the linear model offers to a steady displacement eta (N/m ...):
+    with nu = 0 and the internal (memory) states z at rest, z = -A_zz^-1 A_z,eta eta, so
+    nu' = -(M + A_inf)^-1 K eta, K = -(M + A_inf) (A_nu,eta - A_nu,z A_zz^-1 A_z,eta)."""
+    a = np.asarray(lin.sys.A, dtype=float)
+    pos = [lin.states.index(f"motion.{d}") for d in DOF_NAMES]
+    vel = [lin.states.index(f"velocity.{d}") for d in DOF_NAMES]
+    rest = [k for k in range(a.shape[0]) if k not in pos and k not in vel]
+    a_ve = a[np.ix_(vel, pos)]
+    if rest:
+        a_ve = a_ve - a[np.ix_(vel, rest)] @ np.linalg.solve(a[np.ix_(rest, rest)],
+                                                             a[np.ix_(rest, pos)])
+    cols = [lin.input_index(n) for n in EXTERNAL]
+    minv = np.asarray(lin.sys.B)[np.ix_(vel, cols)]
+    return -np.linalg.solve(minv, a_ve)
+
+
+def rigid_body_dofs(lin: LinearModel, zero_tol: float = ZERO_TOL) -> tuple[tuple[str, ...], int]:
+    """(DOFs free of restoring, number of zero eigenvalues |lambda| < zero_tol).
+
+    The free DOFs are those in the null space of the mass-normalised static stiffness
+    (static_stiffness; a displacement that no force resists), not read from the eigenvectors
+    of the zero eigenvalues, which form Jordan blocks (position and velocity) whose computed
+    eigenvectors are ill-conditioned and arbitrary within the block."""
+    a = np.asarray(lin.sys.A, dtype=float)
+    n_zero = int(np.sum(np.abs(np.linalg.eigvals(a)) < zero_tol))
+    sq = np.sqrt(np.abs(dof_masses(lin)))
+    k = static_stiffness(lin) / np.outer(sq, sq)          # 1/s^2
+    null = scipy.linalg.null_space(k, rcond=1e-9)
+    if null.size == 0:
+        return (), n_zero
+    energy = np.sum(null**2, axis=1)
+    free = tuple(d for d, e in zip(DOF_NAMES, energy, strict=True) if e > 1e-6)
+    return free, n_zero
+
+
 def modes(lin: LinearModel, zero_tol: float = ZERO_TOL) -> list[Mode]:
-    """All modes of `lin` (needs the force.external.* inputs and motion.* states), sorted by
-    natural frequency, rigid-body modes first."""
+    """The modes of `lin` (needs the force.external.* inputs and motion.* states): first one
+    "rigid-body" entry per DOF free of restoring (eigenvalue 0, unit shape; see
+    rigid_body_dofs), then every eigenvalue with |lambda| >= zero_tol (complex pairs once),
+    sorted by natural frequency."""
     a = np.asarray(lin.sys.A, dtype=float)
     mass = dof_masses(lin)
     lam, vl, vr = scipy.linalg.eig(a, left=True, right=True)
@@ -94,18 +134,19 @@ def modes(lin: LinearModel, zero_tol: float = ZERO_TOL) -> list[Mode]:
     bcol = np.asarray(lin.sys.B)[:, [lin.input_index(n) for n in EXTERNAL]]
     sq = np.sqrt(np.abs(mass))
     out = []
+    for dof in rigid_body_dofs(lin, zero_tol)[0]:
+        unit = np.zeros(6)
+        unit[DOF_NAMES.index(dof)] = 1.0
+        out.append(Mode(0j, "rigid-body", np.nan, np.nan, 0.0, np.inf, unit.astype(complex),
+                        unit, np.nan, True))
     for k, ev in enumerate(lam):
-        if ev.imag < -1e-12 * max(1.0, abs(ev)):
+        if ev.imag < -1e-12 * max(1.0, abs(ev)) or abs(ev) < zero_tol:
             continue
         v = vr[mrows, k]
         energy = np.abs(mass) * np.abs(v) ** 2
         part = energy / energy.sum() if energy.sum() > 0 else np.full(6, np.nan)
         big = int(np.argmax(np.abs(v) * sq))
         shape = v / v[big] if v[big] != 0 else v
-        if abs(ev) < zero_tol:
-            out.append(Mode(complex(ev), "rigid-body", np.nan, np.nan, 0.0, np.inf, shape,
-                            part, np.nan, True))
-            continue
         w = vl[:, k]
         den = np.conj(w) @ vr[:, k]
         res = np.outer(crow @ vr[:, k], np.conj(w) @ bcol) / den

@@ -15,6 +15,7 @@ build_fmu) and [rudder]. A hull file without them gets NOMINAL actuators when `n
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -75,10 +76,11 @@ def actuator_options(hull, nominal: bool = True) -> tuple[FinOptions | None,
     return fins, rudder, nf, nr
 
 
-def hull_model(hull, speed=None, omega=None, heading_deg=None, method: str = "stf",
-               nominal: bool = True) -> HullModel:
+def hull_model(hull, speed=None, omega=None, heading_deg=None, omega_e=None,
+               method: str = "stf", nominal: bool = True) -> HullModel:
     """Strip model, database and SymbolicModel of `hull` (a Hull, built-in name or path).
 
+    omega_e: the radiation table's encounter frequencies (default as in strip.build).
     speed, omega, heading_deg: grids of the excitation table (defaults of
     seakeep_model.strip.build.default_grids); the speeds must include every operating speed
     you will linearise at for the excitation to be tabulated there (it is interpolated
@@ -99,7 +101,7 @@ def hull_model(hull, speed=None, omega=None, heading_deg=None, method: str = "st
     omega = grids["omega"] if omega is None else _grid(omega, "omega", positive=True)
     heading = grids["heading_deg"] if heading_deg is None else _grid(heading_deg, "heading_deg")
     speed = grids["speed"] if speed is None else _grid(speed, "speed")
-    omega_e = grids["omega_e"]
+    omega_e = grids["omega_e"] if omega_e is None else _grid(omega_e, "omega_e", positive=True)
     lo, hi = encounter_range(omega, heading, speed, hull.g, getattr(hull, "depth", math.inf))
     lo = min(lo, float(omega.min()), float(omega_e.min()))
     hi = max(hi, float(omega.max()), float(omega_e.max()))
@@ -112,3 +114,10 @@ def hull_model(hull, speed=None, omega=None, heading_deg=None, method: str = "st
     model = build_model(db, ModelOptions(fins=fins, rudder=rudder, points=points))
     return HullModel(hull=hull, strip=strip, database=db, model=model, nominal_fins=nf,
                      nominal_rudder=nr)
+
+
+@functools.lru_cache(maxsize=4)
+def cached_hull_model(hull: str, method: str = "stf") -> HullModel:
+    """hull_model(hull) on the hull's default grids, built once per process for a built-in
+    name or path (the radiation fit takes tens of seconds; the CLI and tests reuse it)."""
+    return hull_model(hull, method=method)

@@ -175,36 +175,53 @@ def closed_loop_poles(open_loop: control.StateSpace, gains) -> np.ndarray:
     return np.array(out)
 
 
+def _follow(open_loop: control.StateSpace, gains: np.ndarray, start: complex) -> np.ndarray:
+    """The closed-loop pole that starts at `start` (K = gains[0]), followed along `gains` by
+    nearest neighbour (gains increasing, finely spaced)."""
+    path = []
+    pole = start
+    for row in closed_loop_poles(open_loop, gains):
+        pole = row[np.argmin(np.abs(row - pole))]
+        path.append(pole)
+    return np.array(path)
+
+
 def gain_for_roll_damping(lin: LinearModel, zeta: float, derivative_time: float = 0.0,
-                          k_max: float | None = None) -> float:
-    """Smallest K >= 0 of fin.angle = -K (p + T_d p') giving the roll ship mode a damping
-    ratio >= zeta (bisection on the closed loop; the roll mode is followed as the pole
-    nearest the open-loop roll mode). Raises SeakeepError if not reached below k_max."""
+                          k_max: float = 1e4) -> float:
+    """Smallest K >= 0 of fin.angle = -K (p + T_d p') (s) that gives the roll ship mode a
+    damping ratio >= zeta. The roll pole is followed from its open-loop position along a fine
+    geometric grid of K (nearest neighbour), then the crossing is refined by bisection (to
+    1e-9 relative). Raises SeakeepError if not reached for K <= k_max."""
     from seakeep_model.analysis.eigen import modes, ship_mode
 
+    if not 0.0 < zeta < 1.0:
+        raise SeakeepError(f"target damping ratio {zeta}: must be in (0, 1)")
     roll = ship_mode(modes(lin), "roll")
     if roll is None:
         raise SeakeepError("no oscillatory roll ship mode in the linear model")
-    ol = roll_rate_feedback(lin, derivative_time)
-
-    def roll_zeta(k: float) -> float:
-        poles = closed_loop_poles(ol, [k])[0]
-        p = poles[np.argmin(np.abs(poles - roll.eigenvalue))]
-        return float(-p.real / abs(p))
-
-    if roll_zeta(0.0) >= zeta:
+    if roll.damping_ratio >= zeta:
         return 0.0
-    hi = k_max or 1.0
-    while roll_zeta(hi) < zeta:
-        hi *= 2.0
-        if hi > (k_max or 1e3):
-            raise SeakeepError(f"roll damping ratio {zeta} not reached with K <= {hi:g} s "
-                               "(fin too small or speed too low?)")
-    lo = 0.0
-    for _ in range(60):
+    ol = roll_rate_feedback(lin, derivative_time)
+    dc = abs(static_gain(lin, ["fin.angle"], ["motion.roll"])[0, 0])
+    if dc == 0.0:
+        raise SeakeepError("the fins have no effect at this operating point (speed 0?)")
+    k_ref = 2.0 / (roll.natural_frequency * dc)  # critical damping of the 1-DOF roll
+    grid = np.concatenate([[0.0], np.geomspace(1e-6 * k_ref, min(k_max, 1e3 * k_ref), 600)])
+    path = _follow(ol, grid, roll.eigenvalue)
+    z = -path.real / np.abs(path)
+    hit = np.nonzero(z >= zeta)[0]
+    if hit.size == 0:
+        raise SeakeepError(f"roll damping ratio {zeta} not reached with K <= {grid[-1]:.3g} s")
+    i = int(hit[0])
+    lo, hi, p_lo = grid[i - 1], grid[i], path[i - 1]
+    while hi - lo > 1e-9 * hi:
         mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if roll_zeta(mid) < zeta else (lo, mid)
-    return hi
+        p_mid = _follow(ol, np.linspace(lo, mid, 4), p_lo)[-1]
+        if -p_mid.real / abs(p_mid) >= zeta:
+            hi = mid
+        else:
+            lo, p_lo = mid, p_mid
+    return float(hi)
 
 
 def _interp_table(grid: np.ndarray, table: np.ndarray, w: np.ndarray) -> np.ndarray:

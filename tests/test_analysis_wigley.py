@@ -1,0 +1,95 @@
+"""The linearised built-in Wigley hull against strip theory (same StripModel, same database).
+
+The linear model is the SymbolicModel at an operating point; its wave RAO H(i we) X(w) can
+differ from the strip-theory RAO only through the time-domain representation: the fitted
+radiation memory (zero-speed kernel) and the fitted speed terms. Requirement: within 2 % of
+the DOF's peak RAO, except where the radiation fit's own error predicts more; that prediction
+is the first-order perturbation dx = -Z^-1 (i we dK) x of the fit's kernel error dK
+(transfer.radiation_fit_rao_error), independent of the state-space solution.
+
+Measured on this hull (2026-12-14): head seas, U = 0 and 5 m/s: max error 0.04-1.7 % of the
+peak (heave, pitch, surge). Beam seas: heave 1.0-1.3 %; roll and sway 52-54 % of the peak at
+the roll resonance (0.80 rad/s), predicted 62-65 % by the fit error: the roll damping about G,
+B44 - 2 zG B24 + zG^2 B22, is a small difference of large terms, so the 3-16 % errors of the
+separately fitted pairs (1,1), (1,3), (3,3) become ~37 % of the roll damping about G; the
+Wigley roll is lightly damped (zeta 0.028, no viscous damping in its hull file), so the
+resonant roll RAO inherits that error.
+"""
+
+import numpy as np
+import pytest
+
+from seakeep_model.analysis.eigen import comparison, modes, ship_mode
+from seakeep_model.analysis.hull_model import cached_hull_model
+from seakeep_model.analysis.linearize import OperatingPoint, linearize
+from seakeep_model.analysis.transfer import radiation_fit_rao_error, wave_rao
+from seakeep_model.strip.rao import solve_rao
+
+SPEED = 6.264183905  # m/s: Fn = 0.2, a speed of the default excitation table (no interpolation)
+DOMINANT = {180.0: (0, 2, 4), 90.0: (1, 2, 3)}  # surge heave pitch / sway heave roll
+
+
+@pytest.fixture(scope="module")
+def wigley():
+    # the product's default grids (shared with test_analysis_cli.py in one process)
+    hm = cached_hull_model("wigley")
+    assert np.any(np.isclose(hm.database.speed, SPEED, rtol=1e-9))
+    return hm
+
+
+@pytest.mark.parametrize("speed", [0.0, SPEED])
+@pytest.mark.parametrize("heading", [180.0, 90.0])
+def test_linear_wave_rao_matches_strip_theory(wigley, speed, heading):
+    db = wigley.database
+    w = db.omega  # the excitation table's own frequencies: no interpolation of X
+    lin = linearize(wigley.model, OperatingPoint(speed=speed, heading_deg=heading))
+    rao, we = wave_rao(lin, w)
+    ref = solve_rao(wigley.strip, w, [heading], [speed])["rao"].values[0, 0]
+    np.testing.assert_allclose(we, solve_rao(wigley.strip, w, [heading], [speed])
+                               ["omega_e"].values[0, 0], rtol=1e-12)
+    fit = radiation_fit_rao_error(lin, db, w)["rao_error"]
+    for j in DOMINANT[heading]:
+        peak = np.max(np.abs(ref[:, j]))
+        err = np.abs(rao[:, j] - ref[:, j])
+        # 2 % of the peak, plus what the radiation fit's error explains; 1.5 x the first-order
+        # prediction covers its second-order remainder (measured ratio <= 1.2 at the roll
+        # resonance, where the perturbation is ~50 %)
+        assert np.all(err <= 0.02 * peak + 1.5 * fit[:, j]), (j, np.max(err) / peak)
+        if np.max(fit[:, j]) < 0.01 * peak:  # where the fit is good, 2 % alone must hold
+            assert np.max(err) <= 0.02 * peak, (j, np.max(err) / peak)
+
+
+def test_head_seas_zero_speed_within_two_percent_without_allowance(wigley):
+    db = wigley.database
+    lin = linearize(wigley.model, OperatingPoint(speed=0.0, heading_deg=180.0))
+    rao, _ = wave_rao(lin, db.omega)
+    ref = solve_rao(wigley.strip, db.omega, [180.0], [0.0])["rao"].values[0, 0]
+    for j in DOMINANT[180.0]:
+        peak = np.max(np.abs(ref[:, j]))
+        assert np.max(np.abs(rao[:, j] - ref[:, j])) <= 0.02 * peak
+
+
+def test_modes_of_the_wigley(wigley):
+    db = wigley.database
+    lin0 = linearize(wigley.model, OperatingPoint(speed=0.0))
+    found = modes(lin0)
+    # zero speed: surge, sway, yaw have no restoring -> flagged rigid-body modes, never a
+    # natural period
+    rigid = [m for m in found if m.kind == "rigid-body"]
+    assert {m.dominant for m in rigid} == {"surge", "sway", "yaw"}
+    assert all(m.stable for m in found)
+    rows = {r["dof"]: r for r in comparison(lin0, db, wigley.hull)}
+    for dof in ("heave", "pitch", "roll"):
+        assert ship_mode(found, dof) is not None
+        # the coupled mode and the 1-DOF oscillator about G (same mass, added mass at wn,
+        # restoring) agree within 3 %: the memory makes the coupled eigenvalue see A(s) at a
+        # complex s, and roll is coupled to sway (measured 2.4 %, 0.2 %, 1.3 %)
+        assert rows[dof]["coupled_period"] == pytest.approx(rows[dof]["oscillator_period"],
+                                                            rel=0.03)
+    # forward speed: strip theory's sway-yaw with the Munk moment and no hull lift is
+    # directionally unstable; the analysis must say so, and heave/pitch/roll stay stable
+    found5 = modes(linearize(wigley.model, OperatingPoint(speed=SPEED)))
+    unstable = [m for m in found5 if not m.stable]
+    assert unstable and all(m.participation[[1, 5]].sum() > 0.9 for m in unstable)
+    for dof in ("heave", "pitch", "roll"):
+        assert ship_mode(found5, dof).stable
