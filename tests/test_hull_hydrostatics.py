@@ -95,22 +95,21 @@ def test_book_model_restoring_examples_4_3_and_4_14():
 def test_lewis_parametric_honours_coefficients():
     hull = load_hull("lewis")
     hs = hull.hydrostatics
-    # the waterplane curve is sampled at 21 stations (Simpson on 1-|xi|^6.7: 1e-3) and the
-    # fine-end sections are clamped into the Lewis range: both below 0.5 %
-    assert hs.block == pytest.approx(0.815, rel=5e-3)
-    assert hs.waterplane == pytest.approx(0.870, rel=5e-3)
+    # the block coefficient is solved for (Brent, xtol 1e-10 on the prismatic); the waterline
+    # curve is Simpson on 21 stations of 1-|xi|^6.7 (1.1e-4 low)
+    assert hs.block == pytest.approx(0.815, rel=1e-8)
+    assert hs.waterplane == pytest.approx(0.870, rel=5e-4)
     assert hs.midship == pytest.approx(0.9915, rel=1e-9)  # the midship section is exact
-    assert hs.prismatic == pytest.approx(0.815 / 0.9915, rel=5e-3)
+    assert hs.prismatic == pytest.approx(0.815 / 0.9915, rel=1e-8)
     assert hs.lcb == 0.0 and hs.lcf == 0.0
     # with the real model's LCB 0.0655 m forward (Tasai Table 4), from unequal fore/aft
-    # exponents: Simpson on 21 stations of the kinked area curve and the clamping of the
-    # full fore-end sections to sigma < 1 leave 0.3 mm on a 3 m hull
+    # exponents corrected by a secant iteration to 1e-7 L
     from pathlib import Path
 
     text = Path(hull.source).read_text().replace("# lcb = 0.0655", "lcb = 0.0655")
     shifted = loads_hull(text).hydrostatics
-    assert shifted.lcb == pytest.approx(0.0655, abs=5e-4) and shifted.lcf == 0.0
-    assert shifted.block == pytest.approx(0.815, rel=5e-3)
+    assert shifted.lcb == pytest.approx(0.0655, abs=1e-5) and shifted.lcf == 0.0
+    assert shifted.block == pytest.approx(0.815, rel=1e-8)
     # Tasai Table 4: GM = 0.072 m with KG ~ 0.135 m; our symmetric form gets within 5 %
     assert hs.gm_t == pytest.approx(0.072, rel=0.05)
 
@@ -330,3 +329,29 @@ def test_section_curves():
     # wall-sided above z = 0; below, the sampled curve's last chord leans in by O(dz^2):
     # 1.6e-6 relative here
     assert dv == pytest.approx(wig.hydrostatics.waterplane_area, rel=1e-5)
+
+
+@settings(max_examples=8, deadline=None)
+@given(cb=st.floats(0.45, 0.85), cm=st.floats(0.90, 0.995), dw=st.floats(0.03, 0.2),
+       b_over_t=st.floats(1.5, 4.5), lcb=st.floats(-0.02, 0.02))
+def test_random_lewis_hulls_honour_their_coefficients(cb, cm, dw, b_over_t, lcb):
+    """Property: parametric Lewis hulls in the range of merchant ships (waterplane
+    coefficient above the prismatic, as on real hulls) meet C_B, C_M, C_WP and the LCB, and
+    every section suits strip theory (area <= B T, draft T)."""
+    cwp = min(0.95, cb / cm + dw)
+    L, B = 100.0, 16.0
+    T = B / b_over_t
+    text = (f'[ship]\nname = "p"\n[geometry]\nkind = "lewis"\nlength = {L}\nbeam = {B}\n'
+            f"draft = {T!r}\nblock = {cb!r}\nmidship = {cm!r}\nwaterplane = {cwp!r}\n"
+            f"lcb = {lcb * L!r}\n[mass]\ncog = [0.0, 0.0, 0.0]\ngyradius = [6.0, 25.0, 25.0]\n")
+    hull = loads_hull(text)
+    hs = hull.hydrostatics
+    # C_B and the LCB are solved for (1e-10 on the prismatic, 1e-7 L); C_WP is Simpson on
+    # 21 stations of 1 - |xi|^n (at most ~0.3 % for these n)
+    assert hs.block == pytest.approx(cb, rel=1e-7)
+    assert hs.waterplane == pytest.approx(cwp, rel=5e-3)
+    assert hs.midship == pytest.approx(cm, rel=1e-9)
+    assert hs.lcb == pytest.approx(lcb * L, abs=1e-5 * L)
+    for s in hull.sections:
+        assert s.area <= s.beam * s.draft * (1 + 1e-12)
+        assert s.area == 0.0 or s.draft == pytest.approx(T)

@@ -30,8 +30,8 @@ midship Cm (mean of 1 - |xi|^n over [-1, 1] is n/(n + 1)). An optional LCB gives
 and aft bodies different exponents np (same Cp, centroid at the LCB). Each station is the Lewis form
 with beam 2 b(xi), draft T and sigma = S/(2 b T), which tends to Cm np/nw at the ends. Where
 sigma leaves the Lewis range or exceeds 1 (only in the ends) it is clamped, which
-changes the displacement by a fraction of a percent; the hydrostatics report the achieved
-coefficients, not the requested ones.
+changes the area there, and the prismatic coefficient of the area curve is then corrected
+until the block coefficient is met; the hydrostatics report the achieved coefficients.
 """
 
 from __future__ import annotations
@@ -39,7 +39,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from scipy.optimize import brentq
 
+from seakeep_model.hull.hydrostatics import integrate
 from seakeep_model.hull.section import Section
 
 _LEWIS_MARGIN = 1e-3  # keep sigma this fraction inside the Lewis range (avoid cusped forms)
@@ -100,23 +102,18 @@ def _lewis_curve(a1: float, a3: float, scale: float, theta: np.ndarray
 
 def _capped_points(beam: float, draft: float, sigma_lewis: float, n_points: int
                    ) -> tuple[np.ndarray, np.ndarray]:
-    """Lewis points keel -> waterline; a bottom dipping below z = draft is capped flat there."""
+    """Lewis points keel -> waterline; a bottom dipping below z = draft is capped flat there.
+
+    The bottom dips iff (1 - a1) + 9 a3 < 0 (then z'' > 0 at the keel). With c = cos(theta),
+    z = draft is the cubic M[(1 - a1) c + a3 (4c^3 - 3c)] = M(1 - a1 + a3), whose root c = 1
+    is the keel; the other positive root c0 = (-1 + sqrt(1 - (1 - a1 + a3)/a3))/2 is where
+    the contour rises back through z = draft.
+    """
     a1, a3, scale = lewis_coefficients(beam, draft, sigma_lewis)
-    dense = np.linspace(0.0, 0.5 * np.pi, 721)
-    _, zd = _lewis_curve(a1, a3, scale, dense)
-    k = int(np.argmax(zd))
     theta0 = 0.0
-    if zd[k] > draft * (1.0 + 1e-12) and k > 0:
-        # first angle beyond the deepest point where the contour rises back to z = draft
-        j = k + int(np.argmax(zd[k:] <= draft))
-        lo, hi = dense[j - 1], dense[j]
-        for _ in range(60):  # bisection: z decreases on [lo, hi]
-            mid = 0.5 * (lo + hi)
-            if _lewis_curve(a1, a3, scale, np.array([mid]))[1][0] > draft:
-                lo = mid
-            else:
-                hi = mid
-        theta0 = hi
+    if (1.0 - a1) + 9.0 * a3 < 0.0:  # implies a3 < 0
+        c0 = 0.5 * (-1.0 + math.sqrt(1.0 - (1.0 - a1 + a3) / a3))
+        theta0 = math.acos(min(max(c0, 0.0), 1.0))
     theta = np.linspace(theta0, 0.5 * np.pi, n_points)
     y, z = _lewis_curve(a1, a3, scale, theta)
     z[0], y[-1], z[-1] = draft, 0.5 * beam, 0.0
@@ -155,14 +152,7 @@ def lewis_points(beam: float, draft: float, sigma: float, n_points: int = 41
         top = hi * (1.0 - _LEWIS_MARGIN)
         if area_error(top) < 0.0:
             raise ValueError(f"no capped Lewis form reaches sigma = {sigma:.4g}")
-        a, b = sigma, top
-        for _ in range(60):
-            mid = 0.5 * (a + b)
-            if area_error(mid) < 0.0:
-                a = mid
-            else:
-                b = mid
-        sigma_lewis = b
+        sigma_lewis = brentq(area_error, sigma, top, xtol=1e-14, rtol=1e-13)
     y, z = _capped_points(beam, draft, sigma_lewis, n_points)
     if np.any(y < -1e-12 * beam) or np.any(np.diff(z) >= 0.0):
         raise ValueError(
@@ -234,12 +224,68 @@ def parametric_lewis_sections(length: float, beam: float, draft: float, depth: f
 
     `lcb` (m, forward +) moves the centre of the sectional-area curve by giving the fore
     and aft bodies different exponents (`area_curve_exponents`); the waterline stays
-    symmetric (LCF at midship).
+    symmetric (LCF at midship). Clamping sigma in the ends changes their area, so the
+    prismatic coefficient fed to the area curve is corrected (Brent's method) until the
+    stations, integrated by Simpson's rule as the hydrostatics do, give the block
+    coefficient asked for (when some prismatic in (0.05, 0.995) can), and the LCB fed to
+    it by a secant iteration until the stations' LCB is the one asked for (1e-7 L).
     """
+    xs = np.linspace(-0.5 * length, 0.5 * length, n_stations)
+    target = block * length * beam * draft
+
+    def build(prismatic: float, lcb_in: float) -> tuple[Section, ...]:
+        return _lewis_stations(xs, length, beam, draft, depth, midship, waterplane,
+                               prismatic, lcb_in)
+
+    def fit_block(lcb_in: float, cp: float, widths: tuple[float, ...]) -> float:
+        def excess(prismatic: float) -> float:
+            areas = np.array([sec.area for sec in build(prismatic, lcb_in)])
+            return integrate(areas, xs) - target
+
+        for width in widths:  # brackets about the last prismatic; skip unbuildable ones
+            lo, hi = max(0.05, cp - width), min(0.995, cp + width)
+            try:
+                if excess(lo) < 0.0 < excess(hi):
+                    return float(brentq(excess, lo, hi, xtol=1e-10))
+            except ValueError:  # the LCB is out of reach at a trial prismatic
+                continue
+        return cp
+
+    def lcb_of(cp: float, lcb_in: float) -> float:
+        areas = np.array([sec.area for sec in build(cp, lcb_in)])
+        return integrate(areas * xs, xs) / integrate(areas, xs)
+
+    cp, lcb_in = fit_block(lcb, block / midship, (0.25, 0.1, 0.03, 0.01)), lcb
+    if lcb != 0.0:  # the clamped ends also move the LCB: secant iteration on the input LCB
+        prev: tuple[float, float] | None = None
+        for _ in range(20):
+            try:
+                got = lcb_of(cp, lcb_in)
+            except ValueError:
+                break
+            error = lcb - got
+            if abs(error) < 1e-7 * length:
+                break
+            gain = 1.0
+            if prev is not None and abs(lcb_in - prev[0]) > 1e-12 * length:
+                gain = (got - prev[1]) / (lcb_in - prev[0])
+                gain = gain if 0.2 < gain < 5.0 else 1.0
+            prev = (lcb_in, got)
+            lcb_in += error / gain
+            cp = fit_block(lcb_in, cp, (0.01, 0.03, 0.1, 0.25))
+    try:
+        return build(cp, lcb_in)
+    except ValueError:
+        return build(block / midship, lcb)
+
+
+def _lewis_stations(xs: np.ndarray, length: float, beam: float, draft: float, depth: float,
+                    midship: float, waterplane: float, prismatic: float, lcb: float
+                    ) -> tuple[Section, ...]:
     nw = waterplane / (1.0 - waterplane)
-    n_aft, n_fwd = area_curve_exponents(block / midship, 2.0 * lcb / length)
+    n_aft, n_fwd = area_curve_exponents(prismatic, 2.0 * lcb / length)
     sections = []
-    for x in np.linspace(-0.5 * length, 0.5 * length, n_stations):
+    for x in xs:
         xi = min(abs(2.0 * x / length), 1.0)
         n_p = n_fwd if x > 0.0 else n_aft
         bx = beam * (1.0 - xi**nw)
