@@ -157,6 +157,23 @@ def run_cells_dask(client, model, omega, speeds, headings, offsets, weights, res
     return client.gather(futures)
 
 
+def local_cluster_client(n_workers: int, local_cluster=None, client=None):
+    """(Client, LocalCluster) of `n_workers` processes, 1 thread each, no dashboard port
+    clash, and without the workers' statistical profiler (it samples the compute thread's
+    stack every 10 ms under the GIL; on a loaded machine that slowed cells 2-3x)."""
+    import logging
+
+    import dask
+
+    if local_cluster is None:
+        from distributed import Client as client
+        from distributed import LocalCluster as local_cluster
+    with dask.config.set({"distributed.worker.profile.enabled": False}):
+        cluster = local_cluster(n_workers=n_workers, threads_per_worker=1, processes=True,
+                                dashboard_address=":0", silence_logs=logging.ERROR)
+    return client(cluster), cluster
+
+
 def open_client(scheduler, workers: int | None):
     """(client, cluster or None) for "local" (a LocalCluster of `workers` processes) or a
     scheduler address; the caller closes both."""
@@ -165,15 +182,12 @@ def open_client(scheduler, workers: int | None):
     except ImportError:  # pragma: no cover - a declared dependency
         raise SeakeepError("Dask sweeps need dask[distributed] (pip install "
                            "'dask[distributed]')") from None
-    import logging
 
     if scheduler == "local":
         n = workers or os.cpu_count() or 1
         if n < 1:
             raise SeakeepError(f"--workers {n}: need at least 1 worker")
-        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                               dashboard_address=":0", silence_logs=logging.ERROR)
-        return Client(cluster), cluster
+        return local_cluster_client(n, LocalCluster, Client)
     if not isinstance(scheduler, str) or "://" not in scheduler:
         raise SeakeepError(f"scheduler {scheduler!r}: expected 'serial', 'local' or an address "
                            "such as tcp://127.0.0.1:8786")
