@@ -168,6 +168,17 @@ def _clamp(v, lo: float, hi: float):
     return ca.fmin(ca.fmax(v, lo), hi)
 
 
+def _series(area, first, higher, kz, zs: float):
+    """G = int int e^{-k' z} dA = sum_n (kz)^n / n! M_n, kz = -k' z_scale, from the area, the
+    first moment and the higher nondimensional moments M_2.. (tables.py)."""
+    mom = [area, first / zs] + [higher[n] for n in range(higher.numel())]
+    total, term = 0.0, 1.0
+    for n, m_n in enumerate(mom):
+        total = total + term * m_n
+        term = term * kz / (n + 1)
+    return total
+
+
 def _roll_data(hull, tb: ImmersionTables, gm0: float, opt: NonlinearOptions):
     """(I', w_phi, B1, Bq, source) for roll about G."""
     zg = float(hull.cog[2])
@@ -232,12 +243,14 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     for i in range(n_st):
         spline = _bspline(f"nl_geo{i}", tb.h, np.vstack([tb.q[i], tb.moments[i, 2:]]))
         geo_i = spline(hsc)
-        q_i = geo_i[0] + float(tb.a_full[i]) * (hs - hsc)   # fully submerged: linear
+        q_i = geo_i[0] + float(tb.a_full[i]) * ca.fmax(hs - float(tb.h[-1]), 0.0)  # submerged
         a_i = ca.jacobian(q_i, hs)
         f_geo.append(ca.Function(f"nl_section{i}", [hs],
                                  [q_i, a_i, ca.jacobian(a_i, hs), geo_i[1:]]))
     f_am = [_bspline(f"nl_am{i}", tb.h_am, tb.a33_inf[i][None, :]) for i in range(n_st)]
     zs = tb.z_scale
+    dh = float(tb.h[1] - tb.h[0])
+    b_floor = 1e-3 * float(np.max(tb.b_exact))   # m: below it the Smith factor is not used
 
     # GZ: spline of its integral Pi, GZ = Pi'
     phi_max = math.radians(opt.gz_max_deg)
@@ -358,21 +371,18 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
         qv, area, width, geo_hi = f_geo[i](h)
         first = qv - h * area
         # Froude-Krylov depth attenuation: G = int int exp(-k cos(th) z) dA by the moment series
-        kz = -k * c * zs
-        mom = [area, first / zs] + [geo_hi[n - 2] for n in range(2, N_MOMENTS + 1)]
-        big_g = 0.0
-        term = 1.0
-        for n in range(N_MOMENTS + 1):
-            big_g = big_g + term * mom[n]
-            term = term * kz / (n + 1)
+        big_g = _series(area, first, geo_hi, -k * c * zs, zs)
         r0 = zz - xi * s
         decay = ca.exp(-k * r0)
         f_b = -rho * g * area
         f_fk = rho * g * k * zeta * decay * big_g
-        # Smith factor of the section (contour average of e^{-k D}), for the orbital velocity
-        f1 = width * ca.exp(k * c * h) - k * c * big_g
-        smith = _clamp(f1 / ca.fmax(width, 1e-6 * float(tb.a_full.max()) ** 0.5), 0.0,
-                       ca.exp(k * c * h))
+        # Smith factor of the section (contour average F1/b of e^{-k D}, F1 = b e^{k'h} - k'G)
+        # for the orbital velocity; frozen at its deck-edge value once the deck is under water
+        h_cap = ca.fmin(h, float(tb.deck[i]) - 2.0 * dh)
+        q_c, a_c, b_c, geo_c = f_geo[i](h_cap)
+        f1 = b_c * ca.exp(k * c * h_cap) - k * c * _series(a_c, q_c - h_cap * a_c, geo_c,
+                                                            -k * c * zs, zs)
+        smith = _clamp(f1 / ca.fmax(b_c, b_floor), 0.0, ca.exp(k * c * h_cap))
         psi = kc * xe - wph
         v_w = amp * om * decay * smith * (ca.cos(mu) * ca.cos(psi) * s - ca.sin(psi) * c)
         mp_inf = f_am[i](_clamp(h, ha_lo, ha_hi))
