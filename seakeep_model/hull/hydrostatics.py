@@ -149,7 +149,7 @@ def compute_hydrostatics(sections: Sequence[Section], rho: float, g: float, mass
         gm_t=kb + bm_t - kg,
         gm_l=kb + bm_l - kg,
         c33=rg * awp,
-        c35=-rg * awp * lcf,
+        c35=-rg * awp * lcf + 0.0,  # + 0.0: no negative zero for lcf = 0
         c55=rg * (i_l0 - volume * z_b) + mass * g * z_g,
         c44=rg * (i_t - volume * z_b) + mass * g * z_g,
         kg=kg,
