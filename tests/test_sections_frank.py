@@ -72,12 +72,13 @@ def test_frank_energy_relation_and_reciprocity():
     assert f.a24 == pytest.approx(f.a42, rel=5e-3)
 
 
-def test_irregular_frequencies_of_a_rectangle_and_their_removal():
-    """Box B = 2, T = 1. The plain Frank system is singular at the interior sloshing
-    frequencies K_n = (n pi/B) coth(n pi T/B) (n = 1 heave, n = 2 sway): the condition number
-    there is > 10x its median. With the waterline lid, no such spike anywhere."""
-    y, z = wetted_contour(np.array([1.0, 1.0, 1.0]), np.array([1.0, 0.0, -0.5]))
-    k_irr = irregular_wavenumbers(2.0, 1.0)
+@pytest.mark.parametrize("beam, draft", [(2.0, 1.0), (10.0, 1.0), (1.0, 2.0)])
+def test_irregular_frequencies_of_a_rectangle_and_their_removal(beam, draft):
+    """Boxes. The plain Frank system is singular at the interior sloshing frequencies
+    K_n = (n pi/B) coth(n pi T/B) (n = 1 heave, n = 2 sway): the condition number there is
+    > 10x its median over +-10 %. With the waterline lid, no such spike."""
+    y, z = wetted_contour(np.full(3, beam / 2), np.array([draft, 0.0, -0.5]))
+    k_irr = irregular_wavenumbers(beam, draft)
     for mode, kn in ((0, k_irr[0]), (1, k_irr[1])):
         k = kn * np.array([0.9, 0.95, 1.0, 1.05, 1.1])
         om = np.sqrt(k * G)

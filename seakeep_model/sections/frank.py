@@ -52,8 +52,8 @@ from .free_surface import pv_wave_integral
 
 N_PANELS = 60
 N_FREQ_DIRECT = 48
-LID_FACTOR = 1.0
-LID_SPAN = 0.7
+LID_SPAN = 0.7    # fraction of the half beam covered by the lid
+LID_PANELS = (4, 16)   # lid panel count: about the body panel length, within these bounds
 
 
 @dataclass(frozen=True)
@@ -228,7 +228,7 @@ def _geometry(y: np.ndarray, z: np.ndarray, n_panels: int) -> _Geometry:
     length = np.abs(d)
     normal = -1j * d / length
     half_beam = float(verts[-1].imag)
-    m = max(2, int(round(LID_FACTOR * LID_SPAN * half_beam / np.mean(length))))
+    m = int(np.clip(round(LID_SPAN * half_beam / np.mean(length)), *LID_PANELS))
     t = np.linspace(0.0, 1.0, m + 1)
     lid = 1j * half_beam * LID_SPAN * t
     lid_mid = 0.5 * (lid[:-1] + lid[1:])
