@@ -208,6 +208,15 @@ def test_a_criterion_never_exceeded_gives_100_percent(setup):
     res = _sweep(s, huge)
     assert np.all(res.operability == 100.0)
     assert np.all(res.operable)
+    # an all-zero response (no energy in the sea at all) is never exceeded: inf, governing None
+    zero = {**s, "spectra": np.zeros_like(s["spectra"])}
+    cell = _cell(zero, 0, 1)
+    assert np.all(np.isinf(cell.hs_limit))
+    res = assemble(s["hull"], s["scatter"], s["criteria"], s["resolved"], np.array([0.0]),
+                   np.array([180.0]), s["omega"], [replace(cell, speed_index=0,
+                                                           heading_index=0)], {})
+    assert res.operability[0, 0] == 100.0
+    assert res.governing_names()[0][0] == [None] * len(s["scatter"].tp)
 
 
 def test_operability_is_monotone_in_the_limit(setup):

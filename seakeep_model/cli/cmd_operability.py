@@ -117,10 +117,11 @@ def run(args: argparse.Namespace) -> int:
         print(f"{u:7.3g} " + " ".join(f"{v:6.1f}" for v in res.operability[i]) +
               f" {res.operability_by_speed[i]:6.1f}")
     print("governing criterion (most often, over Tp) per speed and heading:")
-    names = res.criterion_names
     for i, u in enumerate(res.speeds):
-        gov = [names[int(max(set(g.tolist()), key=g.tolist().count))]
-               for g in res.governing[i]]
+        gov = []
+        for g in res.governing_names()[i]:
+            named = [n for n in g if n is not None]
+            gov.append(max(set(named), key=named.count) if named else "none")
         print(f"  U = {u:.3g} m/s: " + ", ".join(f"{h:g}: {n}" for h, n in
                                                   zip(res.headings, gov, strict=True)))
     info = res.info

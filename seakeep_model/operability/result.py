@@ -32,7 +32,8 @@ class OperabilityResult:
         exceeded); unit_value (S, H, C, T): each criterion's measure at Hs = 1 m (SI, see
         value_unit; amplitudes scale with Hs, probabilities and MSI do not);
     limiting_hs (S, H, T) m: min over the criteria; governing (S, H, T): index of the
-        criterion giving it; operable (S, H, I, T) bool;
+        criterion giving it (meaningless where limiting_hs is inf: see governing_names);
+        operable (S, H, I, T) bool;
     operability (S, H) %: occurrence-weighted share of operable sea states;
     operability_by_criterion (S, H, C) %: the same for each criterion alone;
     operability_by_speed (S,) %: over all headings with heading_weights (H,) (a uniform
@@ -62,6 +63,14 @@ class OperabilityResult:
     def criterion_names(self) -> tuple[str, ...]:
         return tuple(rc.name for rc in self.resolved)
 
+    def governing_names(self) -> list:
+        """[speed][heading][tp] name of the governing criterion, None where no criterion
+        can ever be exceeded (limiting Hs infinite)."""
+        names = self.criterion_names
+        return [[[names[k] if np.isfinite(h) else None for k, h in zip(row, hrow, strict=True)]
+                 for row, hrow in zip(gs, hs, strict=True)]
+                for gs, hs in zip(self.governing, self.limiting_hs, strict=True)]
+
     def to_json(self) -> dict:
         """The JSON contract of `seakeep operability --json` (see cmd_operability)."""
         def finite(a):
@@ -86,8 +95,7 @@ class OperabilityResult:
             "operability_by_speed": self.operability_by_speed,
             "heading_weights": self.heading_weights,
             "limiting_hs": finite(self.limiting_hs),
-            "governing": [[[names[k] for k in row] for row in per_speed]
-                          for per_speed in self.governing],
+            "governing": self.governing_names(),
             "by_criterion": {
                 n: {"hs_limit": finite(self.hs_limit_by_criterion[:, :, c]),
                     "operability": self.operability_by_criterion[:, :, c],
