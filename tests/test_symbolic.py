@@ -30,6 +30,12 @@ def model(db):
     return build_model(db, ModelOptions(fins=FINS, rudder=RUDDER, points=POINTS))
 
 
+@pytest.fixture(scope="module")
+def exact_model(db):
+    # tight fit tolerance: the synthetic kernels are exact rationals, so the fits are exact
+    return build_model(db, ModelOptions(fit_tol=1e-7))
+
+
 def _u(model, **values):
     u = model.defaults("inputs")
     for key, val in values.items():
@@ -187,9 +193,10 @@ def test_point_outputs_follow_rigid_body_kinematics(model):
     assert _y(model, x, u, p, "point.bow.relative_motion") == pytest.approx(0.7 + z_bow)
 
 
-def test_linear_model_reproduces_the_frequency_domain_solution_at_zero_speed(model, db):
+def test_linear_model_reproduces_the_frequency_domain_solution_at_zero_speed(exact_model, db):
     # (sI - J)^-1 Bu X from the model's Jacobians equals the database's harmonic solution:
     # the kernels are exact rationals, so only the radiation-fit round-off separates them
+    model = exact_model
     x0 = np.zeros(model.nx)
     u = _u(model, ship__speed=0.0)
     p = model.defaults("parameters")
@@ -214,12 +221,6 @@ def test_high_frequency_speed_terms_of_stf_form(db):
     assert sp["B_inf"][1, 2, 4] == pytest.approx(db.added_mass[0, -1, 2, 2])
     assert sp["C_inf"][1, 2, 4] == pytest.approx(db.damping[0, -1, 2, 2])
     assert np.all(sp["B_inf"][0] == 0)
-
-
-@pytest.fixture(scope="module")
-def exact_model(db):
-    # tight fit tolerance: the synthetic kernels are exact rationals, so the fits are exact
-    return build_model(db, ModelOptions(fit_tol=1e-7))
 
 
 def test_fitted_speed_terms_recover_the_stf_structure(exact_model, db):

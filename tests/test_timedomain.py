@@ -103,9 +103,11 @@ def test_free_heave_decay_matches_the_eigen_solution(model):
     exact = np.array([(scipy.linalg.expm(jx * tk) @ x0)[2] for tk in t[::20]])
     # SDIRK2 global error ~ (w h)^2 of the amplitude: w = 1.1, h = 0.05 -> < 1 %
     np.testing.assert_allclose(ds["motion.heave"].values[::20], exact, atol=0.005 * 0.5)
-    # the damped period from zero crossings equals that of the heave eigenvalue
+    # the damped period from zero crossings equals that of the eigenvalue that dominates the
+    # heave decay (largest modal contribution |c_k v_k,heave|, c = V^-1 x0)
     lam, vec = np.linalg.eig(jx)
-    heave_like = np.argmax(np.abs(vec[2]) * (lam.imag > 0))
+    contribution = np.abs(np.linalg.solve(vec, x0) * vec[2])
+    heave_like = np.argmax(contribution * (lam.imag > 0))
     period = 2 * np.pi / lam[heave_like].imag
     z = ds["motion.heave"].values
     cross = t[:-1][(z[:-1] > 0) & (z[1:] <= 0)]

@@ -27,10 +27,12 @@ s = 0: the memory does not act on a constant velocity). The fit is
    passive on their own and are only reported.
 
 The order n is chosen automatically: the smallest n in [2, max_order] whose normalised error
-||K_fit - K||_2 / ||K||_2 over the data is below `tol`; if none is, the order with the least
-error. If A_inf is not given it is estimated by the same linearised fit of
-F(s) = B + i w A = A_inf s + R(s)/Q(s) (R of degree n, R(0) = 0); A_inf is the leading
-coefficient, and K is then fitted with it.
+||K_fit - K||_2 / ||K||_2 over the data is below `tol`; if none is, the lowest order after
+which STALL_ORDERS further orders do not reduce the error by 5 %. Weights (optional, e.g.
+`response_weights`) make the error relative to the response it causes. The stable
+refinement is bounded to REFINE_EVALS residual evaluations. If A_inf is not given it is
+estimated by the same linearised fit of F(s) = B + i w A = A_inf s + R(s)/Q(s) (R of
+degree n, R(0) = 0); A_inf is the leading coefficient, and K is then fitted with it.
 
 The result is one realisation (A_r, B_r, C_r) per pair (x' = A_r x + B_r nu_j, mu_i += C_r x),
 balanced for conditioning, and a block state space of the whole 6x6 radiation force.
@@ -63,7 +65,8 @@ class KernelFit:
         a, b, c: realisation, shapes (n, n), (n,), (n,).
         a_inf: the infinite-frequency added mass used (given or estimated).
         a_inf_estimated: True if a_inf was estimated from the data.
-        error: normalised L2 error ||K_fit - K||/||K|| over the data frequencies.
+        error: normalised L2 error ||wt (K_fit - K)||/||wt K|| over the data frequencies (wt:
+            the weights of the fit, 1 by default); error_plain: the same without weights.
         min_real: min over the dense grid of Re K_fit(iw) / max|K| (diagonal: >= 0 is passive).
         passivity_enforced: True if C was re-optimised to make Re K >= 0.
     """
@@ -79,6 +82,7 @@ class KernelFit:
     error: float
     min_real: float
     passivity_enforced: bool
+    error_plain: float = float("nan")
 
     def kernel(self, omega: np.ndarray) -> np.ndarray:
         """K_fit(i w) at frequencies omega (rad/s), complex array like omega."""
@@ -139,6 +143,7 @@ class RadiationStateSpace:
                     "j": f.j,
                     "order": f.order,
                     "error": float(f.error),
+                    "error_plain": float(f.error_plain),
                     "min_real_normalised": float(f.min_real),
                     "passivity_enforced": f.passivity_enforced,
                     "a_inf": float(f.a_inf),
@@ -163,12 +168,15 @@ def _vander(s: np.ndarray, powers: range) -> np.ndarray:
     return np.stack([s**m for m in powers], axis=1)
 
 
-def _sk_fit(s: np.ndarray, data: np.ndarray, n: int, num_powers: range, iterations: int = 30):
-    """Sanathanan-Koerner fit data ~ N(s)/Q(s), Q monic of degree n, N with the given powers.
+def _sk_fit(s: np.ndarray, data: np.ndarray, n: int, num_powers: range, iterations: int = 30,
+            wt: np.ndarray | None = None):
+    """Sanathanan-Koerner fit data ~ N(s)/Q(s), Q monic of degree n, N with the given powers,
+    rows weighted by wt (default 1).
 
     Returns (num_coeffs indexed like num_powers, q_coeffs q_0..q_{n-1}) in normalised units.
     """
-    weights = np.ones(len(s))
+    wt = np.ones(len(s)) if wt is None else wt
+    weights = wt.copy()
     vn = _vander(s, num_powers)
     vq = _vander(s, range(n))
     q = None
@@ -180,7 +188,7 @@ def _sk_fit(s: np.ndarray, data: np.ndarray, n: int, num_powers: range, iteratio
         sol, *_ = np.linalg.lstsq(lhs_r, rhs_r, rcond=None)
         q_new = sol[len(num_powers) :]
         qs = s**n + vq @ q_new
-        weights = 1.0 / np.maximum(np.abs(qs), 1e-12)
+        weights = wt / np.maximum(np.abs(qs), 1e-12)
         if q is not None and np.allclose(q_new, q, rtol=1e-10, atol=1e-12):
             q = q_new
             break
@@ -197,12 +205,15 @@ def _stable_denominator(q: np.ndarray) -> np.ndarray:
     return np.real(np.poly(re + 1j * roots.imag))
 
 
-def _refit_numerator(s: np.ndarray, data: np.ndarray, den: np.ndarray, num_powers: range):
-    """Linear least-squares numerator (powers num_powers) for a fixed denominator (high first)."""
+def _refit_numerator(s: np.ndarray, data: np.ndarray, den: np.ndarray, num_powers: range,
+                     wt: np.ndarray | None = None):
+    """Linear least-squares numerator (powers num_powers) for a fixed denominator (high first),
+    rows weighted by wt."""
+    wt = np.ones(len(s)) if wt is None else wt
     qs = np.polyval(den, s)
-    basis = _vander(s, num_powers) / qs[:, None]
+    basis = _vander(s, num_powers) / qs[:, None] * wt[:, None]
     lhs = np.concatenate([basis.real, basis.imag])
-    rhs = np.concatenate([data.real, data.imag])
+    rhs = np.concatenate([(data * wt).real, (data * wt).imag])
     sol, *_ = np.linalg.lstsq(lhs, rhs, rcond=None)
     num = np.zeros(max(num_powers) + 1)
     num[list(num_powers)] = sol
@@ -225,19 +236,26 @@ def _state_space(num: np.ndarray, den: np.ndarray, w_ref: float, scale: float):
     return _balanced(a * w_ref, b[:, 0] * w_ref, c[0] * scale)
 
 
+def _coarse_grid(omega: np.ndarray) -> np.ndarray:
+    """120 log-spaced frequencies from w_min/10 to 10 w_max (penalties of the refinement)."""
+    return np.geomspace(omega[0] / 10.0, omega[-1] * 10.0, 120)
+
+
 def _dense_grid(omega: np.ndarray) -> np.ndarray:
     lo, hi = omega[0] / 10.0, omega[-1] * 10.0
     return np.unique(np.concatenate([np.geomspace(lo, hi, 400), omega]))
 
 
-def _enforce_passivity(a, b, c, omega, k_data, dense):
-    """Re-optimise c: least squares on the data s.t. Re K >= 0 on `dense` and K(0) = 0."""
+def _enforce_passivity(a, b, c, omega, k_data, dense, wt):
+    """Re-optimise c: weighted least squares on the data s.t. Re K >= 0 on `dense`, K(0) = 0."""
     n = a.shape[0]
     eye = np.eye(n)
     phi_d = np.array([np.linalg.solve(1j * w * eye - a, b) for w in omega])  # K = phi @ c
+    phi_d = phi_d * wt[:, None]
+    k_data = k_data * wt
     phi_g = np.array([np.linalg.solve(1j * w * eye - a, b) for w in dense]).real
     phi_0 = -np.linalg.solve(a, b)
-    scale = np.max(np.abs(k_data))
+    scale = np.max(np.abs(k_data / wt))
     lhs = np.concatenate([phi_d.real, phi_d.imag])
     rhs = np.concatenate([k_data.real, k_data.imag]) / scale
     cs = c / scale
@@ -294,6 +312,8 @@ def _params_from_denominator(den: np.ndarray, n: int, lo: np.ndarray, hi: np.nda
 OVERSHOOT = 1.5  # a fit whose |K| on the dense grid exceeds 1.5 max|K_data| is rejected
 PENALTY = 3.0  # weight of the passivity/overshoot penalties in the refinement
 ZETA_MIN = 0.01  # least damping ratio of a refined radiation pole (no near-undamped ringing)
+REFINE_EVALS = 40  # residual evaluations of one stable refinement (cost bound)
+STALL_ORDERS = 3  # stop the order search when 3 orders in a row do not improve by 5 %
 
 
 def _refine_stable(den, n, omega, w_ref, project, passive: bool, overshoot: bool = True):
@@ -323,12 +343,12 @@ def _refine_stable(den, n, omega, w_ref, project, passive: bool, overshoot: bool
         return np.concatenate(parts)
 
     sol = scipy.optimize.least_squares(residual, theta0, bounds=(lo, hi), method="trf",
-                                       max_nfev=60 * n, xtol=1e-10, ftol=1e-12)
+                                       max_nfev=REFINE_EVALS, xtol=1e-8, ftol=1e-10)
     return _denominator_from_params(sol.x, n)
 
 
 def _fit_order(omega, added_mass, damping, n, w_ref, scale, a_inf_fixed, tol,
-               passive: bool = False):
+               passive: bool = False, wt: np.ndarray | None = None):
     """One fit of order n. Returns (a, b, c, a_inf, k_used, error).
 
     Levy/SK linear fit, unstable poles reflected, numerator refitted; if the error is still
@@ -338,29 +358,31 @@ def _fit_order(omega, added_mass, damping, n, w_ref, scale, a_inf_fixed, tol,
     a_inf = a_inf_fixed
     if a_inf is None:
         f_data = (damping + 1j * omega * added_mass) / scale
-        r, _q = _sk_fit(s, f_data, n, range(1, n + 2))
+        r, _q = _sk_fit(s, f_data, n, range(1, n + 2), wt=wt)
         a_inf = float(r[-1]) * scale / w_ref
     k_used = k_from(added_mass, damping, omega, a_inf)
     kn = k_used / scale
-    _p, q = _sk_fit(s, kn, n, range(1, n))
+    _p, q = _sk_fit(s, kn, n, range(1, n), wt=wt)
     den = _stable_denominator(q)
-    num = _refit_numerator(s, kn, den, range(1, n))
-    err = _error(np.polyval(num, s) / np.polyval(den, s), kn)
+    num = _refit_numerator(s, kn, den, range(1, n), wt)
+    err = _error(np.polyval(num, s) / np.polyval(den, s), kn, wt)
     if err > tol:
-        s_dense = 1j * _dense_grid(omega) / w_ref
+        s_dense = 1j * _coarse_grid(omega) / w_ref
+
+        w_norm = 1.0 if wt is None else wt / np.linalg.norm(wt * kn) * np.linalg.norm(kn)
 
         def project(d):
-            nu = _refit_numerator(s, kn, d, range(1, n))
-            return (np.polyval(nu, s) / np.polyval(d, s) - kn,
+            nu = _refit_numerator(s, kn, d, range(1, n), wt)
+            return ((np.polyval(nu, s) / np.polyval(d, s) - kn) * w_norm,
                     np.polyval(nu, s_dense) / np.polyval(d, s_dense))
 
         den2 = _refine_stable(den, n, omega, w_ref, project, passive)
-        num2 = _refit_numerator(s, kn, den2, range(1, n))
-        err2 = _error(np.polyval(num2, s) / np.polyval(den2, s), kn)
+        num2 = _refit_numerator(s, kn, den2, range(1, n), wt)
+        err2 = _error(np.polyval(num2, s) / np.polyval(den2, s), kn, wt)
         if err2 < err:
             num, den = num2, den2
     a, b, c = _state_space(num, den, w_ref, scale)
-    err = _error(_frequency_response(a, b, c, omega), k_used)
+    err = _error(_frequency_response(a, b, c, omega), k_used, wt)
     return a, b, c, a_inf, k_used, err
 
 
@@ -369,9 +391,11 @@ def k_from(added_mass, damping, omega, a_inf):
     return damping + 1j * omega * (added_mass - a_inf)
 
 
-def _error(k_fit: np.ndarray, k_data: np.ndarray) -> float:
-    norm = np.linalg.norm(k_data)
-    return float(np.linalg.norm(k_fit - k_data) / norm) if norm > 0 else 0.0
+def _error(k_fit: np.ndarray, k_data: np.ndarray, wt: np.ndarray | None = None) -> float:
+    """Normalised (weighted) L2 error ||wt (fit - data)|| / ||wt data||."""
+    wt = 1.0 if wt is None else wt
+    norm = np.linalg.norm(wt * k_data)
+    return float(np.linalg.norm(wt * (k_fit - k_data)) / norm) if norm > 0 else 0.0
 
 
 def fit_kernel(
@@ -384,11 +408,14 @@ def fit_kernel(
     max_order: int = DEFAULT_MAX_ORDER,
     diagonal: bool = True,
     pair: tuple[int, int] = (-1, -1),
+    weights: np.ndarray | None = None,
 ) -> KernelFit:
     """Fit the retardation kernel of one pair from A(w) (kg...) and B(w) (N s/m...).
 
     omega: (W,) increasing rad/s > 0, at least 4 points. a_inf: given A_inf, or None to estimate.
-    diagonal: check and enforce passivity (Re K >= 0). Returns a stable KernelFit.
+    diagonal: check and enforce passivity (Re K >= 0). weights: (W,) >= 0 relative weights of
+    the frequencies in the fit and its error (default uniform; see fit_radiation for the
+    response weighting). Returns a stable KernelFit.
     """
     w = np.asarray(omega, dtype=float)
     am = np.asarray(added_mass, dtype=float)
@@ -401,15 +428,17 @@ def fit_kernel(
         raise SeakeepError("radiation fit: added mass or damping contains NaN or Inf")
     if max_order < 2:
         raise SeakeepError("radiation fit: max_order must be >= 2")
+    wt = _weights(weights, w, pair)
     w_ref = float(np.sqrt(w[0] * w[-1]))
     k_guess = k_from(am, bd, w, am[-1] if a_inf is None else a_inf)
     scale = float(np.max(np.abs(k_guess))) or 1.0
     dense = _dense_grid(w)
     best = None
+    stall = 0
     for n in range(2, max_order + 1):
         try:
             a, b, c, a_inf_used, k_used, err = _fit_order(w, am, bd, n, w_ref, scale, a_inf,
-                                                           tol, diagonal)
+                                                           tol, diagonal, wt)
         except (np.linalg.LinAlgError, RuntimeError, ValueError):
             continue
         kmax = float(np.max(np.abs(k_used))) or 1.0
@@ -419,23 +448,71 @@ def fit_kernel(
         min_real = float(np.min(k_dense.real)) / kmax
         enforced = False
         if diagonal and min_real < 0.0:
-            c = _enforce_passivity(a, b, c, w, k_used, dense)
+            c = _enforce_passivity(a, b, c, w, k_used, dense, wt)
             enforced = True
             min_real = float(np.min(_frequency_response(a, b, c, dense).real)) / kmax
-            err = _error(_frequency_response(a, b, c, w), k_used)
-        cand = (n, a, b, c, a_inf_used, err, min_real, enforced)
-        if best is None or err < best[5] - 1e-12:
-            best = cand
+            err = _error(_frequency_response(a, b, c, w), k_used, wt)
+        plain = _error(_frequency_response(a, b, c, w), k_used)
+        cand = (n, a, b, c, a_inf_used, err, min_real, enforced, plain)
+        if best is None or err < 0.95 * best[5]:
+            best, stall = cand, 0
+        else:
+            stall += 1
         if err < tol:
             best = cand
             break
+        if stall >= STALL_ORDERS:
+            break
     if best is None:
         raise SeakeepError(f"radiation fit of pair {pair}: no order converged")
-    n, a, b, c, a_inf_used, err, min_real, enforced = best
+    n, a, b, c, a_inf_used, err, min_real, enforced, plain = best
     return KernelFit(
         i=pair[0], j=pair[1], order=n, a=a, b=b, c=c, a_inf=float(a_inf_used),
         a_inf_estimated=a_inf is None, error=err, min_real=min_real, passivity_enforced=enforced,
+        error_plain=plain,
     )
+
+
+def _weights(weights, w, pair) -> np.ndarray:
+    if weights is None:
+        return np.ones(len(w))
+    wt = np.asarray(weights, dtype=float)
+    if wt.shape != w.shape or not np.all(np.isfinite(wt)) or np.any(wt < 0) or wt.max() <= 0:
+        raise SeakeepError(f"fit weights of pair {pair}: must be finite, >= 0, not all 0, "
+                           "shaped like omega")
+    return wt / wt.max()
+
+
+BLOCKS = ((0, 2, 4), (1, 3, 5))  # the longitudinal and the lateral modes
+WEIGHT_EXPONENT = 0.5  # response weights are compressed (sqrt) and floored, so that a
+WEIGHT_FLOOR = 0.05  # lightly damped resonance does not make the rest of the band irrelevant
+
+
+def response_weights(omega, mass_matrix, added_mass, damping, restoring) -> np.ndarray:
+    """(W, 6, 6) frequency weights w / sigma_min(Z_b(w)) of each pair, Z = -w^2 (M + A) +
+    i w B + C the impedance, Z_b its block of the pair's modes (surge-heave-pitch or
+    sway-roll-yaw), scaled by its diagonal so that units do not matter.
+
+    A kernel error dK causes the response error ~ |Z^-1| w dK, so these weights make a fit
+    error count as the response error it causes: most at the (coupled) resonances instead of
+    at the peak of |K|. Pairs across the blocks get the geometric mean of the two blocks'.
+    """
+    w = np.asarray(omega, dtype=float)
+    z = (-(w**2)[:, None, None] * (np.asarray(mass_matrix)[None] + added_mass)
+         + 1j * w[:, None, None] * damping + np.asarray(restoring)[None])
+    per_block = []
+    for blk in BLOCKS:
+        zb = z[:, blk][:, :, blk]
+        d = np.max(np.abs(np.diagonal(zb, axis1=1, axis2=2)), axis=0)
+        d = 1.0 / np.sqrt(np.maximum(d, 1e-300))
+        zn = zb * d[None, :, None] * d[None, None, :]
+        smin = np.linalg.svd(zn, compute_uv=False)[:, -1]
+        per_block.append(w / np.maximum(smin, 1e-12 * np.max(smin)))
+    dof_w = np.zeros((len(w), 6))
+    for blk, wb in zip(BLOCKS, per_block, strict=True):
+        wb = (wb / np.max(wb)) ** WEIGHT_EXPONENT
+        dof_w[:, list(blk)] = np.maximum(wb, WEIGHT_FLOOR)[:, None]
+    return np.sqrt(dof_w[:, :, None] * dof_w[:, None, :])
 
 
 def fit_radiation(
@@ -447,9 +524,11 @@ def fit_radiation(
     tol: float = DEFAULT_TOL,
     max_order: int = DEFAULT_MAX_ORDER,
     threshold: float = DEFAULT_THRESHOLD,
+    weights: np.ndarray | None = None,
 ) -> RadiationStateSpace:
     """Fit all significant pairs of (W, 6, 6) zero-speed A(w), B(w) and assemble a block model.
 
+    weights: optional (W, 6, 6) frequency weights per pair (e.g. `response_weights`).
     A pair (i, j) is fitted when max_w |K_ij| >= threshold * sqrt(max|K_ii| max|K_jj|) (and the
     diagonals are non-zero); others are dropped (listed in `dropped`).
     """
@@ -475,6 +554,7 @@ def fit_radiation(
                     w, am[:, i, j], bd[:, i, j],
                     None if a_inf_all is None else float(a_inf_all[i, j]),
                     tol=tol, max_order=max_order, diagonal=(i == j), pair=(i, j),
+                    weights=None if weights is None else weights[:, i, j],
                 )
             )
     return assemble(fits, dropped)
@@ -531,15 +611,15 @@ class DisplacementFit:
         return np.linalg.eigvals(self.a) if self.order else np.zeros(0)
 
 
-def _fit_with_den(s, g, den, m):
-    """Least squares g ~ c + b s + P(s)/den(s) (deg P < m). Returns (num high-first, c, b)."""
+def _fit_with_den(s, g, den, m, wt):
+    """Weighted least squares g ~ c + b s + P(s)/den(s) (deg P < m) -> (num high-first, c, b)."""
     cols = [np.ones_like(s), s]
     if m:
         qs = np.polyval(den, s)
         cols += [s**k / qs for k in range(m)]
-    basis = np.stack(cols, axis=1)
+    basis = np.stack(cols, axis=1) * wt[:, None]
     lhs = np.concatenate([basis.real, basis.imag])
-    rhs = np.concatenate([g.real, g.imag])
+    rhs = np.concatenate([(g * wt).real, (g * wt).imag])
     sol, *_ = np.linalg.lstsq(lhs, rhs, rcond=None)
     num = sol[2:][::-1] if m else np.zeros(0)
     return num, sol[0], sol[1]
@@ -553,6 +633,7 @@ def fit_displacement_kernel(
     max_order: int = DEFAULT_MAX_ORDER,
     pair: tuple[int, int] = (-1, -1),
     power: int = 1,
+    weights: np.ndarray | None = None,
 ) -> DisplacementFit:
     """Fit G(iw) (complex, (W,)) by c + b s + R(s), R strictly proper and stable.
 
@@ -561,38 +642,42 @@ def fit_displacement_kernel(
     linear (Levy/SK) fit of G Q = N (deg N = m + 1) gives c, b from N's two leading
     coefficients; unstable poles are reflected and a bounded stable refinement follows when
     the error is above tol, as in `fit_kernel`. Fits whose memory part overshoots the data's
-    maximum by more than OVERSHOOT on the dense grid are rejected.
+    maximum by more than OVERSHOOT on the dense grid are rejected. weights: (W,) relative
+    frequency weights of the fit and its error (default uniform).
     """
     w = np.asarray(omega, dtype=float)
     gd = np.asarray(g, dtype=complex)
     if gd.shape != w.shape or not np.all(np.isfinite(gd)):
         raise SeakeepError(f"speed-term fit of pair {pair}: data must be finite, shaped omega")
+    wt = _weights(weights, w, pair)
     w_ref = float(np.sqrt(w[0] * w[-1]))
     scale = float(np.max(np.abs(gd))) or 1.0
     s = 1j * w / w_ref
     gn = gd / scale
-    s_dense = 1j * _dense_grid(w) / w_ref
+    w_norm = wt / (np.linalg.norm(wt * gn) / np.linalg.norm(gn))
+    stall = 0
+    s_dense = 1j * _coarse_grid(w) / w_ref
     best = None
     for m in range(0, max_order + 1):
         den = np.array([1.0])
         if m:
-            _n, q = _sk_fit(s, gn, m, range(0, m + 2))
+            _n, q = _sk_fit(s, gn, m, range(0, m + 2), wt=wt)
             den = _stable_denominator(q)
-        num, c0, b0 = _fit_with_den(s, gn, den, m)
+        num, c0, b0 = _fit_with_den(s, gn, den, m, wt)
 
         def err_of(num, c0, b0, den, m=m):
             fit = c0 + b0 * s + (np.polyval(num, s) / np.polyval(den, s) if m else 0.0)
-            return _error(fit, gn)
+            return _error(fit, gn, wt)
 
         err = err_of(num, c0, b0, den)
         if m and err > tol:
             def project(d, m=m):
-                nu, cc, bb = _fit_with_den(s, gn, d, m)
+                nu, cc, bb = _fit_with_den(s, gn, d, m, wt)
                 fit = cc + bb * s + np.polyval(nu, s) / np.polyval(d, s)
-                return fit - gn, np.polyval(nu, s_dense) / np.polyval(d, s_dense)
+                return (fit - gn) * w_norm, np.polyval(nu, s_dense) / np.polyval(d, s_dense)
 
             den2 = _refine_stable(den, m, w, w_ref, project, passive=False)
-            num2, c2, b2 = _fit_with_den(s, gn, den2, m)
+            num2, c2, b2 = _fit_with_den(s, gn, den2, m, wt)
             err2 = err_of(num2, c2, b2, den2)
             if err2 < err:
                 num, c0, b0, den, err = num2, c2, b2, den2, err2
@@ -608,11 +693,15 @@ def fit_displacement_kernel(
                                error=err)
         if m:
             cand = DisplacementFit(**{**cand.__dict__,
-                                      "error": _error(cand.response(w), gd)})
-        if best is None or cand.error < best.error - 1e-12:
-            best = cand
+                                      "error": _error(cand.response(w), gd, wt)})
+        if best is None or cand.error < 0.95 * best.error:
+            best, stall = cand, 0
+        else:
+            stall += 1
         if cand.error < tol:
             best = cand
+            break
+        if stall >= STALL_ORDERS:
             break
     return best
 
@@ -666,12 +755,15 @@ def fit_speed_terms(
     tol: float = DEFAULT_TOL,
     max_order: int = DEFAULT_MAX_ORDER,
     threshold: float = DEFAULT_THRESHOLD,
+    weights: np.ndarray | None = None,
 ) -> SpeedStateSpace:
     """Fit the U^1 and U^2 radiation terms of a database ((3, W, 6, 6) A, B; (3, 6, 6) A_inf).
 
     A pair (n, i, j) is fitted when speed_ref^n max|G_n,ij| >= threshold *
     sqrt(max|H0_ii| max|H0_jj|), H0 = -w^2 A0 + i w B0 the zero-speed radiation impedance
-    (or when that reference is zero and G is not).
+    (or when that reference is zero and G is not). weights: optional (W, 6, 6) frequency
+    weights per pair (e.g. `response_weights` / w: a displacement term dG causes the relative
+    response error dG / |Z|).
     """
     w = np.asarray(omega, dtype=float)
     am = np.asarray(added_mass, dtype=float)
@@ -691,8 +783,9 @@ def fit_speed_terms(
                 ref = np.sqrt(h0[i, i] * h0[j, j])
                 if mag[i, j] == 0.0 or (ref > 0 and speed_ref**n * mag[i, j] < threshold * ref):
                     continue
-                f = fit_displacement_kernel(w, g_all[:, i, j], tol=tol, max_order=max_order,
-                                            pair=(i, j), power=n)
+                f = fit_displacement_kernel(
+                    w, g_all[:, i, j], tol=tol, max_order=max_order, pair=(i, j), power=n,
+                    weights=None if weights is None else weights[:, i, j])
                 pf.append(f)
                 dmp[n, i, j] = f.damping
                 stf[n, i, j] = f.stiffness

@@ -85,6 +85,7 @@ from seakeep_model.motion.radiation import (
     SpeedStateSpace,
     fit_radiation,
     fit_speed_terms,
+    response_weights,
 )
 from seakeep_model.strip.database import DOF_NAMES, HydroDatabase
 
@@ -145,8 +146,9 @@ class ModelOptions:
     points: named points for local motions, name -> (x, y, z) body axes, m.
     speed: start value of the input ship.speed, m/s.
     spring_period_s, spring_damping_ratio: the weak horizontal spring (period 0 = off).
-    radiation: a pre-fitted RadiationStateSpace (None: fitted from the database with fit_tol,
-    fit_max_order, fit_threshold).
+    radiation: a pre-fitted RadiationStateSpace (None: fitted from the database with fit_tol
+    (normalised, response-weighted error), fit_max_order, fit_threshold); speed_fit_tol: the
+    tolerance of the speed-term fits (uniform weights; the smaller of it and fit_tol).
     speed_terms: "fitted" (speed terms as fitted displacement-driven memories, the default)
     or "high-frequency" (their high-frequency limits only); speed_fit: a pre-fitted
     SpeedStateSpace for "fitted".
@@ -164,6 +166,7 @@ class ModelOptions:
     speed_fit: SpeedStateSpace | None = None
     depth: float = float("inf")
     fit_tol: float = DEFAULT_TOL
+    speed_fit_tol: float = 0.005
     fit_max_order: int = DEFAULT_MAX_ORDER
     fit_threshold: float = DEFAULT_THRESHOLD
 
@@ -277,17 +280,22 @@ def build_model(db: HydroDatabase, options: ModelOptions | None = None) -> Symbo
     opt = options or ModelOptions()
     _validate(db, opt)
     rad = opt.radiation
+    # response weighting of the fits: an error counts as the relative response error it
+    # causes (radiation.response_weights), i.e. most at the resonances
+    wts = response_weights(db.omega_e, db.mass_matrix, db.added_mass[0],
+                           db.damping[0] + db.viscous_damping[None], db.restoring)
     if rad is None:
         rad = fit_radiation(db.omega_e, db.added_mass[0], db.damping[0], db.added_mass_inf[0],
                             tol=opt.fit_tol, max_order=opt.fit_max_order,
-                            threshold=opt.fit_threshold)
+                            threshold=opt.fit_threshold, weights=wts)
     nr0 = rad.n_states
     spd = None
     if opt.speed_terms == "fitted":
         spd = opt.speed_fit
         if spd is None:
             spd = fit_speed_terms(db.omega_e, db.added_mass, db.damping, db.added_mass_inf,
-                                  speed_ref=max(float(db.speed[-1]), 1.0), tol=opt.fit_tol,
+                                  speed_ref=max(float(db.speed[-1]), 1.0),
+                                  tol=min(opt.speed_fit_tol, opt.fit_tol),
                                   max_order=opt.fit_max_order, threshold=opt.fit_threshold)
         sp = {"A_inf": np.array(db.added_mass_inf, dtype=float), "B_inf": spd.damping,
               "C_inf": spd.stiffness}
