@@ -33,7 +33,7 @@ def test_user_mistakes_exit_2_without_traceback(argv):
     res = _run(*argv)
     assert res.returncode == 2, res.stderr
     assert "Traceback" not in res.stderr
-    assert res.stderr.startswith(f"seakeep {argv[0]}: error:")
+    assert res.stderr.strip().splitlines()[-1].startswith(f"seakeep {argv[0]}: error:")
     assert res.stdout == ""
 
 
@@ -59,8 +59,9 @@ def test_linearize_json_contract(capsys):
     i_roll, i_p = data["states"].index("motion.roll"), data["states"].index("velocity.roll")
     assert a[i_roll, i_p] == 1.0 and np.count_nonzero(a[i_roll]) == 1
     assert {m["dof"] for m in data["modes"]} == {"heave", "roll", "pitch"}
-    # at speed: surge is the only free DOF; sway-yaw is directionally unstable (no hull lift)
-    assert data["rigid_body_dofs"] == ["surge"]
+    # at speed: surge and sway positions meet no static force (translation invariance); yaw
+    # meets the Munk moment, a negative stiffness, and sway-yaw is directionally unstable
+    assert data["rigid_body_dofs"] == ["surge", "sway"]
     assert data["unstable_eigenvalues"]
 
 

@@ -43,10 +43,12 @@ def run(args: argparse.Namespace) -> int:
     from seakeep_model.analysis.hull_model import cached_hull_model
     from seakeep_model.analysis.plots import write_plots
     from seakeep_model.errors import SeakeepError
+    from seakeep_model.hull import load_hull
 
     if not math.isfinite(args.speed) or args.speed < 0:
         raise SeakeepError(f"--speed {args.speed}: must be a finite speed >= 0 m/s")
     headings = parse_headings(args.headings)
+    load_hull(args.hull)  # a bad name or file fails here, before the long build
     print(f"building the model of {args.hull} (strip theory, radiation fit) ...",
           file=sys.stderr)
     hm = cached_hull_model(args.hull)

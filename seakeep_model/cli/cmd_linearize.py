@@ -101,8 +101,10 @@ def _matrix(name: str, m, rows, cols) -> str:
 
 def run(args: argparse.Namespace) -> int:
     from seakeep_model.cli.output import dumps_json
+    from seakeep_model.hull import load_hull
 
     _check(args)
+    load_hull(args.hull)  # a bad name or file fails here, before the long build
     print(f"building the model of {args.hull} (strip theory, radiation fit) ...",
           file=sys.stderr)
     s = linear_summary(args.hull, args.speed, args.heading, args.fin_angle, args.rudder_angle)
