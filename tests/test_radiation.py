@@ -5,7 +5,13 @@ import pytest
 import scipy.special
 
 from seakeep_model.errors import SeakeepError
-from seakeep_model.motion.radiation import fit_kernel, fit_radiation, k_from
+from seakeep_model.motion.radiation import (
+    fit_displacement_kernel,
+    fit_kernel,
+    fit_radiation,
+    k_from,
+    response_weights,
+)
 from seakeep_model.symbolic.synthetic import ADDED_MASS_INF, KERNELS, kernel_response
 
 OMEGA = np.geomspace(0.1, 5.0, 80)
@@ -107,3 +113,31 @@ def test_bad_input_is_a_clear_error():
         fit_kernel(np.array([1.0, 0.5, 2.0, 3.0]), np.ones(4), np.ones(4), 1.0)
     with pytest.raises(SeakeepError, match="NaN"):
         fit_kernel(OMEGA, np.full(80, np.nan), np.ones(80), 1.0)
+
+
+def test_displacement_kernel_recovers_stiffness_damping_and_memory():
+    # G(s) = S + D s + R(s) with a known stable R: the speed-term form (e.g. STF G_2,55)
+    s = 1j * OMEGA
+    stiff, damp = -4.0e6, 2.5e5
+    r = 3.0e6 / (s**2 + 1.2 * s + 1.5)
+    fit = fit_displacement_kernel(OMEGA, stiff + damp * s + r, tol=1e-9)
+    assert fit.order == 2
+    assert fit.stiffness == pytest.approx(stiff, rel=1e-6)  # exact data: round-off only
+    assert fit.damping == pytest.approx(damp, rel=1e-6)
+    assert np.all(fit.poles.real < 0)
+    # a pure stiffness + damping needs no states
+    assert fit_displacement_kernel(OMEGA, stiff + damp * s, tol=1e-9).order == 0
+
+
+def test_response_weights_peak_at_the_resonance():
+    from seakeep_model.symbolic.synthetic import synthetic_database
+
+    db = synthetic_database()
+    wts = response_weights(db.omega_e, db.mass_matrix, db.added_mass[0],
+                           db.damping[0] + db.viscous_damping[None], db.restoring)
+    # the lateral block (sway-roll-yaw) resonates in roll: w_n = sqrt(C44 / (I44 + A44))
+    # roughly, the weight of the roll pair peaks within 15 % of it (coupling, A44(w))
+    w_roll = np.sqrt(db.restoring[3, 3] / (db.mass_matrix[3, 3] + db.added_mass[0, :, 3, 3]))
+    k = np.argmax(wts[:, 3, 3])
+    assert db.omega_e[k] == pytest.approx(w_roll[k], rel=0.15)
+    assert np.max(wts) <= 1.0 and np.min(wts) > 0

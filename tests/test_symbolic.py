@@ -269,3 +269,28 @@ def test_bad_options_are_clear_errors(db):
         build_model(db, ModelOptions(points={"bad name": (0.0, 0.0, 0.0)}))
     with pytest.raises(SeakeepError, match="fins"):
         build_model(db, ModelOptions(fins=FinOptions(-1.0, 3.0, 8.0, 0.4)))
+
+
+def test_high_frequency_speed_option_has_no_speed_states(db):
+    m = build_model(db, ModelOptions(speed_terms="high-frequency"))
+    assert m.speed is None
+    assert m.nx == 12 + m.radiation.n_states
+    np.testing.assert_allclose(np.array(m.info["speed_terms"]["C_inf"]),
+                               speed_terms(db)["C_inf"])
+    with pytest.raises(SeakeepError, match="speed_terms"):
+        build_model(db, ModelOptions(speed_terms="exact"))
+
+
+def test_options_from_hull_take_fins_rudder_points():
+    from types import SimpleNamespace
+
+    fin = SimpleNamespace(area=1.5, lift_slope=3.2, position=np.array([10.0, 3.0, 4.0]),
+                          max_angle=0.4)
+    rudder = SimpleNamespace(area=8.0, lift_slope=2.9, position=np.array([-48.0, 0.0, 4.5]),
+                             max_angle=0.6)
+    hull = SimpleNamespace(fins=fin, rudder=rudder, points={"bow": np.array([50.0, 0, -3])},
+                           depth=200.0)
+    opt = ModelOptions.from_hull(hull, speed=3.0)
+    assert opt.fins.lever == pytest.approx(5.0)  # hypot(3, 4): the radial lever
+    assert (opt.rudder.x, opt.rudder.z) == (-48.0, 4.5)
+    assert opt.points == {"bow": (50.0, 0.0, -3.0)} and opt.speed == 3.0 and opt.depth == 200
