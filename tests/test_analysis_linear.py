@@ -13,6 +13,7 @@ from seakeep_model.analysis.linearize import (
 from seakeep_model.analysis.transfer import (
     EXCITATION_INPUTS,
     MOTION_OUTPUTS,
+    actuator_magnification,
     closed_loop_poles,
     frequency_response,
     gain_for_roll_damping,
@@ -21,6 +22,7 @@ from seakeep_model.analysis.transfer import (
     wave_rao,
 )
 from seakeep_model.errors import SeakeepError
+from seakeep_model.motion.oscillator import Oscillator, magnification
 from seakeep_model.strip.database import DOF_NAMES, HydroDatabase
 from seakeep_model.symbolic import FinOptions, ModelOptions, build_model
 from seakeep_model.symbolic.synthetic import KERNELS, kernel_response, synthetic_database
@@ -158,6 +160,19 @@ def test_fin_to_roll_dc_gain_is_fin_moment_coefficient_over_c44(synthetic):
     # the frequency response tends to the same value
     h = frequency_response(lin, ["fin.angle"], ["motion.roll"], [1e-7])[0, 0, 0]
     assert h.real == pytest.approx(gain, rel=1e-5)  # O(w) terms of the drift coupling
+
+
+def test_fin_roll_magnification_is_the_book_magnification_factor(one_dof):
+    # decoupled roll (G at the origin): fin -> roll is K_fin / (c - a w^2 + i b w), so
+    # |H| / H(0) = mu(Lambda, kappa) of book eq. 4.8a exactly
+    lin = linearize(one_dof, OperatingPoint(speed=6.0))
+    a = MASS * GYR[0] ** 2 + A_INF[3, 3]
+    osc = Oscillator(a=a, b=B_DIAG[3], c=C_DIAG[3])
+    w = np.linspace(0.05, 3.0, 60)
+    expect = magnification(osc.tuning(w), osc.damping_factor)
+    # rounding only: a 12-state solve per frequency
+    np.testing.assert_allclose(actuator_magnification(lin, "fin.angle", "motion.roll", w),
+                               expect, rtol=1e-9)
 
 
 def test_static_gain_refuses_outputs_that_see_a_free_mode(synthetic):

@@ -27,7 +27,7 @@ import numpy as np
 
 from seakeep_model.analysis.linearize import LinearModel, OperatingPoint, linearize
 from seakeep_model.analysis.transfer import (
-    frequency_response,
+    actuator_magnification,
     restoring_diagonal,
     roll_rate_feedback,
     static_gain,
@@ -143,10 +143,9 @@ def actuator_plots(lin: LinearModel, omega, directory: str, note: str = "",
         cp.figure.savefig(path, dpi=110)
         plt.close(cp.figure)
         paths.append(path)
-    h = frequency_response(lin, ["fin.angle"], ["motion.roll"], omega)[:, 0, 0]
     dc = static_gain(lin, ["fin.angle"], ["motion.roll"])[0, 0]
     fig, ax = plt.subplots(figsize=(7, 4))
-    ax.plot(omega, np.abs(h) / abs(dc))
+    ax.plot(omega, actuator_magnification(lin, "fin.angle", "motion.roll", omega))
     ax.set_xlabel("frequency (rad/s)")
     ax.set_ylabel("|H(i w)| / H(0)")
     ax.grid(True, alpha=0.3)

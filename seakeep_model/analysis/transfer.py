@@ -118,6 +118,16 @@ def wave_magnification(lin: LinearModel, omega, heading_deg: float | None = None
     return np.where(np.abs(x) > 0, out, np.nan)
 
 
+def actuator_magnification(lin: LinearModel, inp: str, out: str, omega) -> np.ndarray:
+    """(W,) |H(i w)| / |H(0)| of inp -> out (H(0) by static_gain, free drift allowed)."""
+    h = frequency_response(lin, [inp], [out], omega)[:, 0, 0]
+    dc = static_gain(lin, [inp], [out])[0, 0]
+    if dc == 0.0:
+        raise SeakeepError(f"{inp} -> {out}: zero static gain (no actuator effect at this "
+                           "speed?), no magnification factor")
+    return np.abs(h) / abs(dc)
+
+
 def static_gain(lin: LinearModel, inputs: Sequence[str], outputs: Sequence[str],
                 rtol: float = 1e-9) -> np.ndarray:
     """DC gain (ny, nu) with A possibly singular (free rigid-body modes): y = C x + D u with
