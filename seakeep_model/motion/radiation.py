@@ -19,7 +19,11 @@ s = 0: the memory does not act on a constant velocity). The fit is
    1/|Q_prev(s_k)| (Sanathanan-Koerner) so that it converges to the true output-error fit;
    frequency and magnitude are normalised first for conditioning;
 2. made stable by reflecting any pole with Re >= 0 into the left half-plane, then P refitted
-   by linear least squares with Q fixed (an output-error fit, no longer a weighted one);
+   by linear least squares with Q fixed (an output-error fit, no longer a weighted one); if
+   the error is still above tol, refined over stable denominators only (pole pairs as
+   damping ratio >= ZETA_MIN and natural frequency in [w_min/10, 10 w_max], P by linear
+   least squares for each: variable projection, bounded trust region), with penalties on
+   Re K < 0 (diagonal pairs) and on |K| above the data's maximum;
 3. for diagonal pairs, checked for passivity (Re K(iw) >= 0 on a dense logarithmic grid from
    w_min/10 to 10 w_max plus the data); if violated, the output vector C of the realisation is
    re-optimised (the fit is linear in C): least squares on the data subject to
@@ -36,6 +40,15 @@ degree n, R(0) = 0); A_inf is the leading coefficient, and K is then fitted with
 
 The result is one realisation (A_r, B_r, C_r) per pair (x' = A_r x + B_r nu_j, mu_i += C_r x),
 balanced for conditioning, and a block state space of the whole 6x6 radiation force.
+
+Speed-dependent terms (`fit_speed_terms`): for the coefficients of U and U^2 of the database,
+G_n(iw) = -w^2 (A_n(w) - A_n,inf) + i w B_n(w) is fitted as S + D s + R(s), R strictly
+proper and stable (same machinery, no zero at s = 0, no passivity requirement), realised as
+a state space driven by the DISPLACEMENT (see seakeep_model.symbolic.model for why).
+
+Data that are not Kramers-Kronig consistent (A and B not a causal pair, e.g. strip-theory
+roll about a fixed point) cannot be fitted to small error by any stable kernel; the error
+reported per pair says how far off the fit is.
 """
 
 from __future__ import annotations
@@ -496,6 +509,8 @@ def response_weights(omega, mass_matrix, added_mass, damping, restoring) -> np.n
     A kernel error dK causes the response error ~ |Z^-1| w dK, so these weights make a fit
     error count as the response error it causes: most at the (coupled) resonances instead of
     at the peak of |K|. Pairs across the blocks get the geometric mean of the two blocks'.
+    Each block's weights are normalised to 1, compressed (** WEIGHT_EXPONENT) and floored at
+    WEIGHT_FLOOR, so a lightly damped resonance does not make the rest of the band irrelevant.
     """
     w = np.asarray(omega, dtype=float)
     z = (-(w**2)[:, None, None] * (np.asarray(mass_matrix)[None] + added_mass)
