@@ -5,12 +5,15 @@ motion at speed U in axes moving with the ship):
 
     eta' = nu
     (M + dM + A_inf(U)) nu' = tau_exc + tau_fin + tau_rudder + tau_ext
-                              - (B_visc + B_extra + B_inf(U)) nu - b44q |p| p e_roll
-                              - C_r x_r - (C + C_extra + C_inf(U)) eta - tau_spring
-    x_r' = A_r x_r + B_r nu
+                              - (B_visc + B_extra + D(U)) nu - b44q |p| p e_roll
+                              - (C0 x0 + U C1 x1 + U^2 C2 x2)
+                              - (C + C_extra + S(U)) eta - tau_spring
+    x0' = A0 x0 + B0 nu,   x1' = A1 x1 + B1 eta,   x2' = A2 x2 + B2 eta
+    A_inf(U) = sum_n U^n A_n,inf,  D(U) = U D1 + U^2 D2,  S(U) = U S1 + U^2 S2
 
-* Radiation memory C_r x_r: the zero-speed retardation kernel fitted by
-  `seakeep_model.motion.radiation` (Cummins; stable, diagonals passive).
+* Radiation memory C0 x0: the zero-speed retardation kernel fitted by
+  `seakeep_model.motion.radiation` (Cummins; stable, diagonals passive; the fit error is
+  weighted by the response it causes, radiation.response_weights).
 * Speed dependence. The database gives A(w, U) = A0 + U A1 + U^2 A2 and
   B(w, U) = B0 + U B1 + U^2 B2 (strip-theory form). For harmonic motion the radiation force
   is F = -H x with H = -w^2 A + i w B, so the coefficient of U^n (n = 1, 2) is
@@ -59,7 +62,7 @@ motion at speed U in axes moving with the ship):
 Outputs: motions, velocities, accelerations (nu', direct feed-through of the inputs), the
 hydrodynamic load (excitation + radiation + restoring + viscous damping: everything except
 actuators, external forces and the artificial spring; so M nu' = load + actuators +
-external + spring), actuator forces, and per named point P = (xp, yp, zp):
+external - spring), actuator forces, and per named point P = (xp, yp, zp):
 vertical displacement z_P = heave + yp roll - xp pitch (m, + down, small angles), its
 velocity and acceleration, and the relative motion r_P = zeta_P + z_P (m): the rise of the
 local water surface relative to the point (+ = deeper immersion; green water when r_P
