@@ -21,8 +21,8 @@ import pytest
 
 from seakeep_model.analysis.eigen import comparison, modes, ship_mode
 from seakeep_model.analysis.hull_model import cached_hull_model
-from seakeep_model.analysis.linearize import OperatingPoint, linearize
-from seakeep_model.analysis.transfer import radiation_fit_rao_error, wave_rao
+from seakeep_model.analysis.linearize import OperatingPoint, fin_moment_coefficient, linearize
+from seakeep_model.analysis.transfer import radiation_fit_rao_error, static_gain, wave_rao
 from seakeep_model.strip.rao import solve_rao
 
 SPEED = 6.264183905  # m/s: Fn = 0.2, a speed of the default excitation table (no interpolation)
@@ -93,3 +93,17 @@ def test_modes_of_the_wigley(wigley):
     assert unstable and all(m.participation[[1, 5]].sum() > 0.9 for m in unstable)
     for dof in ("heave", "pitch", "roll"):
         assert ship_mode(found5, dof).stable
+
+
+def test_fin_to_roll_dc_gain_of_the_wigley(wigley):
+    point = OperatingPoint(speed=SPEED)
+    lin = linearize(wigley.model, point)
+    k_fin = fin_moment_coefficient(wigley.model, point)
+    f = wigley.model.parameters
+    pv = {v.name: v.start for v in f}
+    assert k_fin == pytest.approx(2 * 0.5 * 1025.0 * SPEED**2 * pv["fin.area"]
+                                  * pv["fin.lift_slope"] * pv["fin.lever"], rel=1e-12)
+    gain = static_gain(lin, ["fin.angle"], ["motion.roll"])[0, 0]
+    # K_fin / C44 up to the fitted roll-yaw speed stiffness (U S_1,35 couples the steady heel
+    # to the yaw balance, which the Munk moment closes): measured 0.02 %, allowed 0.5 %
+    assert gain == pytest.approx(k_fin / wigley.database.restoring[3, 3], rel=5e-3)

@@ -105,14 +105,17 @@ def rigid_body_dofs(lin: LinearModel, zero_tol: float = ZERO_TOL) -> tuple[tuple
     """(DOFs free of restoring, number of zero eigenvalues |lambda| < zero_tol).
 
     The free DOFs are those in the null space of the mass-normalised static stiffness
-    (static_stiffness; a displacement that no force resists), not read from the eigenvectors
-    of the zero eigenvalues, which form Jordan blocks (position and velocity) whose computed
-    eigenvectors are ill-conditioned and arbitrary within the block."""
+    (static_stiffness; a displacement that no force resists, to zero_tol^2), not read from
+    the eigenvectors of the zero eigenvalues, which form Jordan blocks (position and velocity)
+    whose computed eigenvectors are ill-conditioned and arbitrary within the block."""
     a = np.asarray(lin.sys.A, dtype=float)
     n_zero = int(np.sum(np.abs(np.linalg.eigvals(a)) < zero_tol))
     sq = np.sqrt(np.abs(dof_masses(lin)))
     k = static_stiffness(lin) / np.outer(sq, sq)          # 1/s^2
-    null = scipy.linalg.null_space(k, rcond=1e-9)
+    # a direction is free when its mass-normalised stiffness is below zero_tol^2 (a natural
+    # frequency below zero_tol) or at round-off of the largest
+    _, sv, vt = np.linalg.svd(k)
+    null = vt[sv < max(zero_tol**2, 1e-12 * sv.max())].T
     if null.size == 0:
         return (), n_zero
     energy = np.sum(null**2, axis=1)

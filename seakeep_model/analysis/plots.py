@@ -207,7 +207,12 @@ def write_plots(model, speed: float, directory: str, headings: Sequence[float] =
                 derivative_time: float = 0.0) -> list[str]:
     """Every plot of the module docstring for `model` at `speed` into `directory`."""
     os.makedirs(directory, exist_ok=True)
-    w_wave = np.asarray(model.excitation.omega if omega is None else omega, dtype=float)
+    if omega is None:
+        # fine grid: H(i we) is exact at any frequency, X is interpolated linearly between
+        # the table's frequencies as the runtime does; resolves lightly damped roll peaks
+        table = np.asarray(model.excitation.omega, dtype=float)
+        omega = np.linspace(table[0], table[-1], 400)
+    w_wave = np.asarray(omega, dtype=float)
     paths = wave_plots(model, speed, headings, w_wave, directory, g, depth)
     if speed > 0:
         lin = linearize(model, OperatingPoint(speed=speed))

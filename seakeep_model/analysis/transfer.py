@@ -129,28 +129,63 @@ def actuator_magnification(lin: LinearModel, inp: str, out: str, omega) -> np.nd
 
 
 def static_gain(lin: LinearModel, inputs: Sequence[str], outputs: Sequence[str],
-                rtol: float = 1e-9) -> np.ndarray:
-    """DC gain (ny, nu) with A possibly singular (free rigid-body modes): y = C x + D u with
-    A x = -B u. Raises SeakeepError if the steady state does not exist (B u not in the range
-    of A) or the outputs are not unique (they see a free mode)."""
+                rtol: float = 1e-8) -> np.ndarray:
+    """DC gain (ny, nu) with A possibly singular (free rigid-body modes).
+
+    Steady state: nu = 0, the internal (memory) states z at rest for the displacement eta and
+    input u, z = -A_zz^-1 (A_z,eta eta + B_z u), and the 6 force balances
+        K_r eta = -b_r u,   K_r = A_nu,eta - A_nu,z A_zz^-1 A_z,eta,
+                            b_r = B_nu - A_nu,z A_zz^-1 B_z,
+    solved by least squares (mass-normalised, so that the free DOFs' zero rows are exact
+    zeros, not round-off). Raises SeakeepError if no steady state exists (the input pushes a
+    free DOF) or the outputs are not unique (they see a free displacement)."""
     iu = [lin.input_index(n) for n in inputs]
     iy = [lin.output_index(n) for n in outputs]
     a = np.asarray(lin.sys.A)
     b = np.asarray(lin.sys.B)[:, iu]
     c = np.asarray(lin.sys.C)[iy, :]
     d = np.asarray(lin.sys.D)[np.ix_(iy, iu)]
-    x, *_ = np.linalg.lstsq(a, -b, rcond=None)
-    resid = np.linalg.norm(a @ x + b) / max(np.linalg.norm(b), 1e-300)
-    if resid > rtol * max(1.0, np.linalg.cond(a) * 1e-6):
+    pos = [lin.states.index(f"motion.{n}") for n in DOF_NAMES]
+    vel = [lin.states.index(f"velocity.{n}") for n in DOF_NAMES]
+    rest = [k for k in range(a.shape[0]) if k not in pos and k not in vel]
+    k_r = a[np.ix_(vel, pos)]
+    b_r = b[vel]
+    z_eta = np.zeros((len(rest), 6))
+    z_u = np.zeros((len(rest), len(iu)))
+    if rest:
+        a_zz = a[np.ix_(rest, rest)]
+        z_eta = -np.linalg.solve(a_zz, a[np.ix_(rest, pos)])
+        z_u = -np.linalg.solve(a_zz, b[rest])
+        k_r = k_r + a[np.ix_(vel, rest)] @ z_eta
+        b_r = b_r + a[np.ix_(vel, rest)] @ z_u
+    # scale rows/columns by the DOF masses: K_r ~ (M + A)^-1 K, so M^1/2 K_r M^-1/2 is the
+    # mass-normalised stiffness (1/s^2)
+    ext = [lin.input_index(f"force.external.{n}") for n in "xyzkmn"]
+    sq = np.sqrt(np.abs(1.0 / np.diag(np.asarray(lin.sys.B)[np.ix_(vel, ext)])))
+    k_n = sq[:, None] * k_r / sq[None, :]
+    b_n = sq[:, None] * b_r
+    eta_n, *_ = np.linalg.lstsq(k_n, -b_n, rcond=1e-9)
+    resid = np.linalg.norm(k_n @ eta_n + b_n) / max(np.linalg.norm(b_n), 1e-300)
+    if resid > rtol:
         raise SeakeepError(f"static gain {list(inputs)} -> {list(outputs)}: no steady state "
                            f"(the input drives a free rigid-body mode; residual {resid:.2g})")
-    null = scipy.linalg.null_space(a, rcond=1e-12)
+    eta = eta_n / sq[:, None]
+    null = scipy.linalg.null_space(k_n, rcond=1e-9) / sq[:, None]
+
+    def full(eta_part: np.ndarray, z_part: np.ndarray) -> np.ndarray:
+        x = np.zeros((a.shape[0], eta_part.shape[1]))
+        x[pos] = eta_part
+        x[rest] = z_part
+        return x
+
     if null.size:
-        seen = np.linalg.norm(c @ null) / max(np.linalg.norm(c), 1e-300)
-        if seen > 1e-7:
-            raise SeakeepError(f"static gain -> {list(outputs)}: not unique, the outputs see a "
-                               "free rigid-body mode (surge, sway or yaw position)")
-    return c @ x + d
+        x_null = full(null, z_eta @ null)
+        # the output must not depend on the free direction: c . x_null zero up to round-off
+        # against the size of its terms (|c| . |x_null|)
+        if np.any(np.abs(c @ x_null) > 1e-8 * (np.abs(c) @ np.abs(x_null)) + 1e-300):
+            raise SeakeepError(f"static gain -> {list(outputs)}: not unique, the outputs see "
+                               "a free rigid-body mode (surge, sway or yaw position)")
+    return c @ full(eta, z_eta @ eta + z_u) + d
 
 
 def siso(lin: LinearModel, inp: str, out: str) -> control.StateSpace:
