@@ -106,6 +106,8 @@ def test_fit_radiation_assembles_the_significant_pairs():
     assert np.max(np.linalg.eigvals(rad.a).real) < 0
     info = rad.info()
     assert info["n_states"] == rad.n_states and len(info["pairs"]) == len(KERNELS)
+    # the synthetic 6x6 kernel is passive as a matrix (sway-roll block positive definite)
+    assert info["matrix_passivity_min"] >= -1e-9
 
 
 def test_bad_input_is_a_clear_error():

@@ -133,6 +133,7 @@ class RadiationStateSpace:
     fits: tuple[KernelFit, ...]
     a_inf: np.ndarray
     dropped: tuple[tuple[int, int], ...] = field(default=())
+    omega: np.ndarray | None = None  # the data frequencies of the fit, rad/s
 
     @property
     def n_states(self) -> int:
@@ -146,10 +147,22 @@ class RadiationStateSpace:
             out[:, f.i, f.j] += f.kernel(w)
         return out
 
+    def matrix_passivity(self, omega: np.ndarray) -> float:
+        """min over omega of the least eigenvalue of the Hermitian part of K(iw), divided by
+        max |K|: >= 0 means the whole 6x6 memory is passive (dissipates energy)."""
+        k = self.kernel(omega)
+        herm = 0.5 * (k + np.conj(np.transpose(k, (0, 2, 1))))
+        scale = float(np.max(np.abs(k))) or 1.0
+        return float(np.min(np.linalg.eigvalsh(herm))) / scale
+
     def info(self) -> dict:
         """Fit orders, errors and passivity per pair, for reports and the FMU docs."""
+        margin = None
+        if self.omega is not None and self.fits:
+            margin = self.matrix_passivity(_dense_grid(np.asarray(self.omega)))
         return {
             "n_states": self.n_states,
+            "matrix_passivity_min": margin,
             "pairs": [
                 {
                     "i": f.i,
@@ -572,11 +585,11 @@ def fit_radiation(
                     weights=None if weights is None else weights[:, i, j],
                 )
             )
-    return assemble(fits, dropped)
+    return assemble(fits, dropped, w)
 
 
-def assemble(fits: list[KernelFit], dropped=()) -> RadiationStateSpace:
-    """Block-diagonal state space of a list of pair fits."""
+def assemble(fits: list[KernelFit], dropped=(), omega=None) -> RadiationStateSpace:
+    """Block-diagonal state space of a list of pair fits (omega: their data frequencies)."""
     nr = sum(f.order for f in fits)
     a = np.zeros((nr, nr))
     b = np.zeros((nr, 6))
@@ -591,7 +604,7 @@ def assemble(fits: list[KernelFit], dropped=()) -> RadiationStateSpace:
         a_inf[f.i, f.j] = f.a_inf
         k += f.order
     return RadiationStateSpace(a=a, b=b, c=c, fits=tuple(fits), a_inf=a_inf,
-                               dropped=tuple(dropped))
+                               dropped=tuple(dropped), omega=omega)
 
 
 # ---- speed-dependent terms in displacement form ------------------------------------------
