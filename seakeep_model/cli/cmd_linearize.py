@@ -11,7 +11,9 @@ JSON contract (--json):
      "nominal_actuators": {"fins": bool, "rudder": bool},
      "rigid_body_dofs": [names], "modes": [{"dof", "period", "natural_frequency",
        "damping_ratio", "eigenvalue": [re, im], "stable"}] (the heave/roll/pitch ship modes),
-     "unstable_eigenvalues": [[re, im], ...], "convention": str}
+     "unstable_eigenvalues": [[re, im], ...],
+     "radiation_fit": [{"pair": [i, j], "order": n, "error": normalised L2 fit error}],
+     "convention": str}
 x' = A x + B u, y = C x + D u, SI units; perturbations about the operating point. The heading
 does not enter A..D (waves act through the excitation.* inputs); it is recorded for use with
 the excitation table. Nominal actuators: a hull file without [fins]/[rudder] gets the
@@ -81,6 +83,8 @@ def linear_summary(hull: str, speed: float, heading: float = 180.0, fin_angle: f
         "nominal_actuators": {"fins": hm.nominal_fins, "rudder": hm.nominal_rudder},
         "rigid_body_dofs": list(rigid_body_dofs(lin)[0]), "modes": ship,
         "unstable_eigenvalues": unstable,
+        "radiation_fit": [{"pair": [f["i"], f["j"]], "order": f["order"], "error": f["error"]}
+                          for f in hm.model.radiation.info()["pairs"]],
         "convention": "x' = A x + B u, y = C x + D u about the operating point; SI; body axes "
                       "x fwd, y stbd, z down; heave +down, roll +stbd-down, pitch +bow-up",
     }
