@@ -7,13 +7,17 @@ the DOF's peak RAO, except where the radiation fit's own error predicts more; th
 is the first-order perturbation dx = -Z^-1 (i we dK) x of the fit's kernel error dK
 (transfer.radiation_fit_rao_error), independent of the state-space solution.
 
-Measured on this hull (2026-12-14): head seas, U = 0 and 5 m/s: max error 0.04-1.7 % of the
-peak (heave, pitch, surge). Beam seas: heave 1.0-1.3 %; roll and sway 52-54 % of the peak at
-the roll resonance (0.80 rad/s), predicted 62-65 % by the fit error: the roll damping about G,
-B44 - 2 zG B24 + zG^2 B22, is a small difference of large terms, so the 3-16 % errors of the
-separately fitted pairs (1,1), (1,3), (3,3) become ~37 % of the roll damping about G; the
-Wigley roll is lightly damped (zeta 0.028, no viscous damping in its hull file), so the
-resonant roll RAO inherits that error.
+Measured on this hull (2026-12-14, with the radiation fit of that day; max error over the
+46 table frequencies in % of the DOF's peak, first-order fit prediction in brackets):
+head seas U = 0: surge 0.03, heave 0.27 (0.3), pitch 0.48 (0.4); U = 6.26 m/s: surge 0.16,
+heave 1.05 (1.3), pitch 0.76 (1.0). Beam seas U = 0: heave 0.97 (1.0), sway 9.6 (9.8), roll
+9.2 (9.4); U = 6.26 m/s similar (yaw, tiny, 28 (27)). The roll error sits at the roll
+resonance (0.80 rad/s): the roll damping about G, B44 - 2 zG B24 + zG^2 B22 (body-axis
+signs aside), is a small difference of large terms, so the few-% errors of the separately
+fitted pairs (1,1), (1,3), (3,3) are amplified in it, and the Wigley roll is lightly damped
+(zeta 0.02-0.03, no viscous damping in its hull file), so the resonant RAO inherits that
+error. An earlier fit of the same pairs gave 52 % (predicted 62 %); fitting the sway-roll
+block about G instead gave 5.5 %.
 """
 
 import numpy as np
