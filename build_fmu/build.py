@@ -107,18 +107,44 @@ component. Same parameters give bit-identical results in FMI 2 and 3.</p>
 """
 
 
+LARGE_SOURCE = 1_000_000   # bytes: generated code this big is compiled at -O1 (see below)
+
+
 def compile_shared(build: Path, sources: list[str], output: Path, defines: list[str],
                    extra_flags: tuple[str, ...] = ()) -> None:
-    """cc -O2 -shared -fPIC of `sources` in `build` into `output`."""
+    """Compile `sources` in `build` (cc -O2 -fPIC, two at a time) and link `output`
+    (-shared). Generated files over LARGE_SOURCE bytes (the CasADi code of a big nonlinear
+    model: ~1e5 straight-line instructions) use -O1, which compiles 3x faster for little
+    run-time loss on straight-line code."""
     cc = shutil.which("cc") or shutil.which("gcc")
     if not cc:
         raise SeakeepError("no C compiler found (cc/gcc): install one to build FMUs")
-    cmd = [cc, "-std=c99", "-O2", "-shared", "-fPIC", "-fvisibility=hidden",
-           *extra_flags, *[f"-D{d}" for d in defines], "-I", str(build),
-           *[str(build / s) for s in sources], "-o", str(output), "-lm"]
-    res = subprocess.run(cmd, capture_output=True, text=True)
-    if res.returncode != 0:
-        raise SeakeepError(f"compiling the FMU failed:\n{' '.join(cmd)}\n{res.stderr[-4000:]}")
+    base = [cc, "-std=c99", "-fPIC", "-fvisibility=hidden", *extra_flags,
+            *[f"-D{d}" for d in defines], "-I", str(build)]
+    jobs = []
+    for src in sorted(sources, key=lambda f: -(build / f).stat().st_size):
+        opt = "-O1" if (build / src).stat().st_size > LARGE_SOURCE else "-O2"
+        obj = build / (src + ".o")
+        jobs.append(([*base, opt, "-c", str(build / src), "-o", str(obj)], obj))
+    objects, running = [], []
+    for cmd, obj in jobs:
+        running.append((cmd, subprocess.Popen(cmd, stdout=subprocess.PIPE,
+                                              stderr=subprocess.PIPE, text=True)))
+        objects.append(str(obj))
+        if len(running) >= 2:
+            _finish(running.pop(0))
+    while running:
+        _finish(running.pop(0))
+    _finish((None, subprocess.Popen([cc, "-shared", *extra_flags, *objects, "-o", str(output),
+                                     "-lm"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                    text=True)))
+
+
+def _finish(job) -> None:
+    cmd, proc = job
+    _, err = proc.communicate()
+    if proc.returncode != 0:
+        raise SeakeepError(f"compiling the FMU failed:\n{' '.join(proc.args)}\n{err[-4000:]}")
 
 
 def generate_sources(model, build: Path, fmi_version: int, name: str,

@@ -170,8 +170,12 @@ def build_table(model, max_step: float = 0.05) -> VariableTable:
     rt_names = {r.name for r in runtime}
     rt_inputs = [r for r in runtime if r.causality == "input" and r.name not in
                  {v.name for v in model.inputs}]
+    # the irregular sea only where the model takes the runtime's excitation (a model with its
+    # own wave forces, e.g. the nonlinear one, gets no sea.* parameters)
+    uses_sea = any(v.causality == "internal" for v in model.inputs)
     rt_params = [r for r in runtime if r.causality == "parameter" and r.name not in
-                 {v.name for v in model.parameters}]
+                 {v.name for v in model.parameters}
+                 and (uses_sea or not r.name.startswith("sea."))]
     rt_outputs = [r for r in runtime if r.causality == "output" and r.name not in out_names]
     for r in rt_params:
         r.vr = VR_PARAMETER + n_par
