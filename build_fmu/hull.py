@@ -8,18 +8,36 @@ from pathlib import Path
 
 from build_fmu.build import build_fmu
 
+MODELS = ("linear", "nonlinear")
 
-def model_from_hull(hull, progress: Callable[[str], None] | None = None):
-    """The SymbolicModel of a hull: strip theory (seakeep_model.strip.build.hydro_database)
-    and ModelOptions.from_hull (the hull's named points, fins and rudder)."""
+
+def model_from_hull(hull, progress: Callable[[str], None] | None = None,
+                    kind: str = "linear"):
+    """The SymbolicModel of a hull.
+
+    kind "linear": strip theory (seakeep_model.strip.build.hydro_database), the 6-DOF Cummins
+    model with ModelOptions.from_hull (the hull's named points, fins and rudder); regular and
+    irregular seas. kind "nonlinear": the large-amplitude heave-pitch-roll model of
+    seakeep_model.motion.nonlinear (one regular wave; its generated C is large, the build
+    takes minutes).
+    """
+    from seakeep_model.errors import SeakeepError
     from seakeep_model.hull import load_hull
-    from seakeep_model.strip.build import hydro_database
-    from seakeep_model.symbolic import ModelOptions, build_model
 
+    if kind not in MODELS:
+        raise SeakeepError(f"model kind '{kind}': expected one of {', '.join(MODELS)}")
     say = progress or (lambda _msg: None)
     if isinstance(hull, str | Path):
         say(f"loading hull {hull}")
         hull = load_hull(str(hull))
+    if kind == "nonlinear":
+        from seakeep_model.motion.nonlinear import build_nonlinear_model
+
+        say(f"nonlinear heave-pitch-roll model of {hull.name} (immersion tables, CasADi)")
+        return build_nonlinear_model(hull)
+    from seakeep_model.strip.build import hydro_database
+    from seakeep_model.symbolic import ModelOptions, build_model
+
     say(f"strip theory for {hull.name} (sections, radiation, excitation)")
     db = hydro_database(hull)
     say("fitting the radiation state space and building the CasADi model")
@@ -27,7 +45,9 @@ def model_from_hull(hull, progress: Callable[[str], None] | None = None):
 
 
 def build_from_hull(hull, out_path, fmi_version: int = 2,
-                    progress: Callable[[str], None] | None = None, **kwargs) -> Path:
-    """Build the .fmu of `hull` (built-in name such as "wigley", a hull file path, or a Hull)."""
-    model = model_from_hull(hull, progress)
+                    progress: Callable[[str], None] | None = None, kind: str = "linear",
+                    **kwargs) -> Path:
+    """Build the .fmu of `hull` (built-in name such as "wigley", a hull file path, or a Hull);
+    kind "linear" or "nonlinear" (see model_from_hull); kwargs go to build_fmu."""
+    model = model_from_hull(hull, progress, kind)
     return build_fmu(model, out_path, fmi_version, progress=progress, **kwargs)

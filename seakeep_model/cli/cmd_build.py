@@ -23,6 +23,10 @@ def register(parser: argparse.ArgumentParser) -> None:
                         help="FMI version (default 2, what the Open Simulation Platform reads)")
     parser.add_argument("--max-step", type=float, default=0.05, metavar="S",
                         help="default of the parameter solver.max_step, s (default 0.05)")
+    parser.add_argument("--model", choices=("linear", "nonlinear"), default="linear",
+                        help="linear: 6-DOF Cummins model, regular and irregular seas "
+                             "(default); nonlinear: large-amplitude heave-pitch-roll in one "
+                             "regular wave (slow to compile)")
     parser.add_argument("-q", "--quiet", action="store_true", help="no progress lines")
 
 
@@ -43,7 +47,8 @@ def run(args: argparse.Namespace) -> int:
         if not args.quiet:
             print(f"[{time.perf_counter() - t0:6.1f} s] {msg}", file=sys.stderr, flush=True)
 
-    path = build_from_hull(args.hull, out, args.fmi, progress=progress, max_step=args.max_step)
+    path = build_from_hull(args.hull, out, args.fmi, progress=progress, kind=args.model,
+                           max_step=args.max_step)
     progress(f"done: {path} (FMI {args.fmi}.0)")
     print(path)
     return 0
