@@ -26,7 +26,12 @@ import pytest
 from seakeep_model.analysis.eigen import comparison, modes, ship_mode
 from seakeep_model.analysis.hull_model import cached_hull_model
 from seakeep_model.analysis.linearize import OperatingPoint, fin_moment_coefficient, linearize
-from seakeep_model.analysis.transfer import radiation_fit_rao_error, static_gain, wave_rao
+from seakeep_model.analysis.transfer import (
+    frequency_response,
+    radiation_fit_rao_error,
+    static_gain,
+    wave_rao,
+)
 from seakeep_model.strip.rao import solve_rao
 
 SPEED = 6.264183905  # m/s: Fn = 0.2, a speed of the default excitation table (no interpolation)
@@ -111,3 +116,43 @@ def test_fin_to_roll_dc_gain_of_the_wigley(wigley):
     # K_fin / C44 up to the fitted roll-yaw speed stiffness (U S_1,35 couples the steady heel
     # to the yaw balance, which the Munk moment closes): measured 0.02 %, allowed 0.5 %
     assert gain == pytest.approx(k_fin / wigley.database.restoring[3, 3], rel=5e-3)
+
+
+def test_point_and_acceleration_outputs_follow_the_motion_rao(wigley):
+    # the acceleration outputs carry a direct feed-through D of the excitation (nu' depends on
+    # the force at once); in steady harmonic motion they must still be -we^2 times the
+    # displacement, and the bow point's vertical motion heave + y roll - x pitch
+    lin = linearize(wigley.model, OperatingPoint(speed=SPEED, heading_deg=135.0))
+    outs = ("motion.heave", "motion.roll", "motion.pitch", "acceleration.heave",
+            "point.bow.displacement", "point.bow.acceleration")
+    w = wigley.database.omega[::5]
+    rao, we = wave_rao(lin, w, outputs=outs)
+    xb, yb, _ = wigley.hull.points["bow"]
+    z_bow = rao[:, 0] + yb * rao[:, 1] - xb * rao[:, 2]
+    scale = np.max(np.abs(rao), axis=0)
+    # identities of the model's algebra: round-off of the state-space solve only
+    np.testing.assert_allclose(rao[:, 3], -(we**2) * rao[:, 0], atol=1e-9 * scale[3])
+    np.testing.assert_allclose(rao[:, 4], z_bow, atol=1e-9 * scale[4])
+    np.testing.assert_allclose(rao[:, 5], -(we**2) * z_bow, atol=1e-9 * scale[5])
+
+
+def test_rudder_to_roll_high_frequency_limit(wigley):
+    # above every mode the response is inertia-dominated, x ~ -(M + A_inf)^-1 tau / w^2 with
+    # the rudder's tau = Y (0, 1, 0, -z_R, 0, x_R) at its centre of pressure. The initial
+    # roll acceleration (M + A_inf)^-1 tau is to port (< 0) for a positive angle of a rudder
+    # below the waterline: the -z_R Y moment outweighs the sway force's roll through the
+    # rigid-body and added-mass sway-roll coupling, which opposes it (65 % here); the
+    # displacement at high frequency is in antiphase with the acceleration.
+    lin = linearize(wigley.model, OperatingPoint(speed=SPEED))
+    w = 40.0  # rad/s, 10x the highest radiation-table frequency: memory terms ~ 1/w smaller
+    h = frequency_response(lin, ["rudder.angle"], ["motion.roll"], [w])[0, 0, 0]
+    pv = {v.name: v.start for v in wigley.model.parameters}
+    y = 0.5 * 1025.0 * SPEED**2 * pv["rudder.area"] * pv["rudder.lift_slope"]
+    tau = y * np.array([0, 1, 0, -pv["rudder.z"], 0, pv["rudder.x"]])
+    m = wigley.database.mass_matrix + wigley.database.added_mass_inf[0]
+    acc = np.linalg.solve(m, tau)[3]
+    assert acc < 0
+    expect = -acc / w**2
+    # O(1/w) corrections of the memory and damping at 40 rad/s: a few %; allow 10 %
+    assert h.real == pytest.approx(expect, rel=0.1)
+    assert abs(h.imag) < 0.1 * abs(h.real)
