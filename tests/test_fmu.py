@@ -202,3 +202,22 @@ def test_nonlinear_roll_damping_matches_python_simulator(fmus, model):
                   params={"model.roll_damping.quadratic": b44q})["motion.roll"].values
     assert np.max(abs(fm["motion.roll"] - py)) < 1e-7 * np.ptp(py)
     assert np.ptp(fm["motion.roll"][-400:]) < 0.6 * np.ptp(lin["motion.roll"][-400:])
+
+
+def test_short_crested_sea_at_speed_equals_python_simulator(fmus, model):
+    """Short-crested sea (cos-2s, s = 4: headings all round, the port/starboard mirror of the
+    half-circle table) at 5 m/s (encounter frequencies, speed interpolation of the table,
+    speed terms): FMU and Python simulator agree to rounding (1e-12 of the range)."""
+    from seakeep_model.motion.timedomain import simulate
+    from seakeep_model.waves import synthesize_components
+
+    comps = synthesize_components(spectrum="jonswap", hs=3.0, tp=8.0, gamma=3.3,
+                                  direction_deg=120.0, spreading=4.0, n=50, seed=11)
+    py = simulate(model, 20.0, 0.05, waves=comps, speed=5.0)
+    start = {"sea.spectrum": 1, "sea.Hs": 3.0, "sea.Tp": 8.0, "sea.direction": 120.0,
+             "sea.spreading": 4.0, "sea.components": 50, "sea.seed": 11, "ship.speed": 5.0}
+    fm = run(fmus[3], stop=20.0, step=0.05, start=start)
+    assert np.min(comps.heading_deg) < 60.0 and np.max(comps.heading_deg) > 180.0
+    for name in ("motion.heave", "motion.roll", "motion.pitch", "motion.sway", "motion.yaw"):
+        ref = py[name].values
+        assert np.max(abs(fm[name] - ref)) < 1e-12 * np.ptp(ref), name
