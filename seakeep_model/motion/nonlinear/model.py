@@ -127,7 +127,8 @@ class NonlinearOptions:
     Ochi's 0.093 sqrt(g L)). slamming_band: m (None: 5 % of the forefoot draft).
     roll_linear, roll_quadratic: roll damping (None: from the hull's [roll_damping]).
     gz_max_deg: the GZ table spans +-gz_max_deg (GZ = 0 beyond: capsized).
-    n_fine, n_coarse: immersion grid steps T/n (geometry, added mass). tables: prebuilt.
+    n_fine, n_coarse: immersion grid steps T/n (geometry, added mass); sections_method: of the
+    added-mass tables ("auto", "lewis", "frank"). tables: prebuilt ImmersionTables.
     """
 
     speed: float = 0.0
@@ -140,6 +141,7 @@ class NonlinearOptions:
     gz_max_deg: float = 80.0
     n_fine: int = 48
     n_coarse: int = 14
+    sections_method: str = "auto"
     tables: ImmersionTables | None = None
 
 
@@ -221,7 +223,8 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     opt = options or NonlinearOptions()
     if not math.isinf(getattr(hull, "depth", math.inf)):
         raise SeakeepError("nonlinear model: deep water only (hull depth is finite)")
-    tb = opt.tables or build_tables(hull, opt.n_fine, opt.n_coarse)
+    tb = opt.tables or build_tables(hull, opt.n_fine, opt.n_coarse,
+                                    sections_method=opt.sections_method)
     rho, g = float(hull.rho), float(hull.g)
     m = float(hull.mass)
     xg, zg = float(hull.cog[0]), float(hull.cog[2])

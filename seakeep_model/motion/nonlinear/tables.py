@@ -106,10 +106,11 @@ def _grid(lo: float, hi: float, step: float) -> np.ndarray:
     return step * np.arange(-n_lo, n_hi + 1, dtype=float)
 
 
-def build_tables(hull, n_fine: int = 48, n_coarse: int = 14, n_omega: int = 40
-                 ) -> ImmersionTables:
+def build_tables(hull, n_fine: int = 48, n_coarse: int = 14, n_omega: int = 40,
+                 sections_method: str = "auto") -> ImmersionTables:
     """ImmersionTables of a Hull: fine grid step T/n_fine, added-mass grid step T/n_coarse,
-    frequencies geometric over sqrt(g/L) [0.3, 8] (n_omega)."""
+    frequencies geometric over sqrt(g/L) [0.3, 8] (n_omega); sections_method as in
+    `seakeep_model.sections.compute_sections` ("lewis" is fast, "auto" may use close-fit)."""
     from seakeep_model.sections import compute_sections
 
     secs = tuple(hull.sections)
@@ -145,10 +146,10 @@ def build_tables(hull, n_fine: int = 48, n_coarse: int = 14, n_omega: int = 40
         wet = [i for i, c in enumerate(clipped) if c.y.size >= 2 and c.area > 0 and c.beam > 0]
         if wet:
             coef = compute_sections([clipped[i] for i in wet], np.array([1.0]), rho=hull.rho,
-                                    g=hull.g)
+                                    g=hull.g, method=sections_method)
             a_inf[wet, j] = coef.a33_inf
     omega = math.sqrt(hull.g / hull.length) * np.geomspace(0.3, 8.0, n_omega)
-    coef = compute_sections(secs, omega, rho=hull.rho, g=hull.g)
+    coef = compute_sections(secs, omega, rho=hull.rho, g=hull.g, method=sections_method)
     return ImmersionTables(
         x=x, weights=station_weights(x), draft=draft, deck=deck, h=h, q=q, moments=mom,
         b_exact=b_ex, z_scale=z_scale, a_full=a_full, h_am=h_am, a33_inf=a_inf,
