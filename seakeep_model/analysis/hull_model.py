@@ -4,9 +4,9 @@ The strip-theory RAO solver and the database (hence the state-space model) are b
 SAME StripModel, so a comparison between them measures only the time-domain representation
 (radiation fit, speed terms), not two different section tables.
 
-Actuators: the hull's [fins] (lever = |y| of the starboard fin's centre of pressure, as in
-build_fmu) and [rudder]. A hull file without them gets NOMINAL actuators when `nominal=True`
-(say so wherever a result uses them):
+Actuators, points: ModelOptions.from_hull (the hull's [fins], [rudder], [points]; the one
+place that maps the hull file to model options). A hull file without fins or rudder gets
+NOMINAL ones when `nominal=True` (say so wherever a result uses them):
     fins: a pair at the bilge, area L B / 200 each, CL_alpha 3.0 /rad (aspect ratio about 1),
           lever B/2, limit 25 deg;
     rudder: area (L T / 100)(1 + 25 (B/L)^2) (the classical DNV estimate), CL_alpha 2.5 /rad,
@@ -15,11 +15,10 @@ build_fmu) and [rudder]. A hull file without them gets NOMINAL actuators when `n
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 from dataclasses import dataclass
-
-import numpy as np
 
 from seakeep_model.symbolic import (
     FinOptions,
@@ -55,25 +54,15 @@ def nominal_rudder(hull) -> RudderOptions:
                          max_angle=math.radians(35.0))
 
 
-def actuator_options(hull, nominal: bool = True) -> tuple[FinOptions | None,
-                                                           RudderOptions | None, bool, bool]:
-    """(fins, rudder, fins_are_nominal, rudder_is_nominal) of a Hull."""
-    fins = rudder = None
-    nf = nr = False
-    if getattr(hull, "fins", None) is not None:
-        f = hull.fins
-        fins = FinOptions(area=float(f.area), lift_slope=float(f.lift_slope),
-                          lever=abs(float(f.position[1])), max_angle=float(f.max_angle))
-    elif nominal:
-        fins, nf = nominal_fins(hull), True
-    if getattr(hull, "rudder", None) is not None:
-        r = hull.rudder
-        rudder = RudderOptions(area=float(r.area), lift_slope=float(r.lift_slope),
-                               x=float(r.position[0]), z=float(r.position[2]),
-                               max_angle=float(r.max_angle))
-    elif nominal:
-        rudder, nr = nominal_rudder(hull), True
-    return fins, rudder, nf, nr
+def model_options(hull, nominal: bool = True) -> tuple[ModelOptions, bool, bool]:
+    """(ModelOptions.from_hull(hull) with nominal fins/rudder where the hull has none (if
+    `nominal`), fins_are_nominal, rudder_is_nominal)."""
+    opt = ModelOptions.from_hull(hull)
+    nf = nominal and opt.fins is None
+    nr = nominal and opt.rudder is None
+    opt = dataclasses.replace(opt, fins=nominal_fins(hull) if nf else opt.fins,
+                              rudder=nominal_rudder(hull) if nr else opt.rudder)
+    return opt, nf, nr
 
 
 def hull_model(hull, speed=None, omega=None, heading_deg=None, omega_e=None,
@@ -108,10 +97,8 @@ def hull_model(hull, speed=None, omega=None, heading_deg=None, omega_e=None,
     strip = strip_model_for(hull, method, (0.98 * lo, 1.02 * hi))
     db = hydro_database(hull, omega_e=omega_e, omega=omega, heading_deg=heading, speed=speed,
                         model=strip)
-    fins, rudder, nf, nr = actuator_options(hull, nominal)
-    points = {k: tuple(float(c) for c in np.asarray(v)) for k, v in
-              (getattr(hull, "points", None) or {}).items()}
-    model = build_model(db, ModelOptions(fins=fins, rudder=rudder, points=points))
+    opt, nf, nr = model_options(hull, nominal)
+    model = build_model(db, opt)
     return HullModel(hull=hull, strip=strip, database=db, model=model, nominal_fins=nf,
                      nominal_rudder=nr)
 
