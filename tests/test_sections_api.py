@@ -123,3 +123,13 @@ def test_bad_method_and_constants():
         compute_sections([sec], OMEGA, rho=-1.0)
     with pytest.raises(SeakeepError, match="close-fit"):
         compute_sections([sec], OMEGA, method="frank")
+
+
+def test_auto_falls_back_to_frank_where_the_multipoles_do_not_converge():
+    """B/2T = 0.05 (a deep fin-like Lewis form): the series does not converge, offsets are
+    given, so "auto" takes the close-fit result and records why."""
+    sec = _lewis_section(0.2, 2.0, 0.787)
+    c = compute_sections([sec], np.array([1.0, 3.0]), RHO, G)
+    assert c.method == ("frank",)
+    assert c.lewis[0].valid and not c.lewis_converged[0] and c.multipoles[0] == 96
+    assert np.all(c.b22 > 0) and np.all(c.a22 > 0)

@@ -138,3 +138,28 @@ def test_infinite_frequency_sway_of_the_circle():
     assert lim.a22 / HALF_CIRCLE_MASS == pytest.approx(0.405, abs=2e-3)
     r = solve_lewis(CIRCLE, _omega([5.0, 20.0]), RHO, G)
     assert r.a22[0] < r.a22[1] < lim.a22
+
+
+@pytest.mark.parametrize("h, sigma, n_min", [(2.0, 0.72, 12), (10.0, 0.78, 48),
+                                             (0.2, 0.77, 24)])
+def test_truncation_is_chosen_until_converged(h, sigma, n_min):
+    """Near-plate forms need many multipoles (12 give a 97 % residual at B/2T = 10): the
+    ladder 12, 24, 48, 96 stops when the Neumann residual is < 3 % and the damping matches
+    the radiated energy to 0.2 %; the answer then agrees with a 96-term solution to 0.5 %
+    of each coefficient's largest value."""
+    fit = fit_lewis(2 * h, 1.0, sigma)
+    om = np.sqrt(np.array([0.05, 0.5, 1.0, 2.0, 4.0]) * G / h)
+    r = solve_lewis(fit, om, RHO, G)
+    assert r.converged and r.n_multipoles >= n_min
+    ref = solve_lewis(fit, om, RHO, G, n_multipoles=96)
+    for name in ("a33", "b33", "a22", "b22", "a44", "b44"):
+        x, y = getattr(r, name), getattr(ref, name)
+        assert np.max(np.abs(x - y)) < 5e-3 * np.max(np.abs(y)), name
+
+
+def test_unconverged_series_is_reported():
+    """A nearly vertical plate, B/2T = 0.05, sigma = 0.99, at low frequency: 96 multipoles
+    are not enough (residual 6 % against the 3 % tolerance)."""
+    fit = fit_lewis(0.1, 1.0, 0.99)
+    r = solve_lewis(fit, np.sqrt(np.array([0.01, 0.05, 0.1]) * G / 0.05), RHO, G)
+    assert not r.converged and r.n_multipoles == 96

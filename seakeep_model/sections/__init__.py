@@ -77,6 +77,8 @@ class SectionCoefficients:
     sway_wave_ratio: np.ndarray   # (S, W) radiated wave amplitude / sway amplitude
     lewis: tuple[LewisFit | None, ...]  # (S,) the Lewis fit tried (None for dry sections)
     lewis_deviation: np.ndarray   # (S,) Lewis contour vs offsets / max(B/2, T) (nan: n/a)
+    multipoles: np.ndarray        # (S,) multipoles used (0: not a Lewis section)
+    lewis_converged: np.ndarray   # (S,) bool: the multipole series met its tolerances
 
 
 def _check_omega(omega: Any) -> np.ndarray:
@@ -145,6 +147,8 @@ def compute_sections(sections: Sequence[Any], omega: Any, rho: float = 1025.0,
     fits: list[LewisFit | None] = []
     done: dict[tuple, int] = {}      # identical sections (parallel middle body) solved once
     deviation = np.full(ns, np.nan)
+    n_mult = np.zeros(ns, dtype=int)
+    conv = np.zeros(ns, dtype=bool)
     for i, sec in enumerate(secs):
         beam, draft, area = _section_numbers(i, sec)
         offsets = _offsets(i, sec)
@@ -164,27 +168,29 @@ def compute_sections(sections: Sequence[Any], omega: Any, rho: float = 1025.0,
             good = fit.valid and not deviation[i] > lewis_tolerance
             choice = "lewis" if good or wetted is None else "frank"
         key = (choice, beam, draft, area) + (
-            (wetted[0].tobytes(), wetted[1].tobytes())
-            if choice == "frank" and wetted is not None else ())
+            (wetted[0].tobytes(), wetted[1].tobytes()) if wetted is not None else ())
         if key in done:
             j = done[key]
-            for arr in (*out.values(), *inf.values()):
+            for arr in (*out.values(), *inf.values(), n_mult, conv):
                 arr[i] = arr[j]
-            used.append(choice)
+            used.append(used[j])
             continue
         done[key] = i
         if choice == "lewis":
             if not fit.valid:
                 raise SeakeepError(f"section {i}: {fit.reason}; use method 'frank' or 'auto' "
                                    "with offsets")
-            _fill_lewis(i, fit, w, rho, g, out, inf)
-        else:
+            n_mult[i], conv[i] = _fill_lewis(i, fit, w, rho, g, out, inf)
+            if not conv[i] and method == "auto" and wetted is not None:
+                choice = "frank"        # near-plate form: the series did not converge
+        if choice == "frank":
             if wetted is None:
                 raise SeakeepError(f"section {i}: the close-fit method needs offsets y, z")
             _fill_frank(i, wetted, w, rho, g, out, inf)
         used.append(choice)
     return SectionCoefficients(omega=w, method=tuple(used), lewis=tuple(fits),
-                               lewis_deviation=deviation, **out, **inf)
+                               lewis_deviation=deviation, multipoles=n_mult,
+                               lewis_converged=conv, **out, **inf)
 
 
 def _levers(out: dict[str, np.ndarray], i: int) -> None:
@@ -195,7 +201,7 @@ def _levers(out: dict[str, np.ndarray], i: int) -> None:
 
 
 def _fill_lewis(i: int, fit: LewisFit, w: np.ndarray, rho: float, g: float,
-                out: dict[str, np.ndarray], inf: dict[str, np.ndarray]) -> None:
+                out: dict[str, np.ndarray], inf: dict[str, np.ndarray]) -> tuple[int, bool]:
     r = solve_lewis(fit, w, rho, g)
     out["a33"][i], out["b33"][i] = r.a33, r.b33
     out["a22"][i], out["b22"][i] = r.a22, r.b22
@@ -206,11 +212,12 @@ def _fill_lewis(i: int, fit: LewisFit, w: np.ndarray, rho: float, g: float,
     out["heave_wave_ratio"][i] = r.heave_wave_ratio
     out["sway_wave_ratio"][i] = r.sway_wave_ratio
     _levers(out, i)
-    lim = solve_lewis_infinite(fit, rho)
+    lim = solve_lewis_infinite(fit, rho, max(r.n_multipoles, 24))
     inf["a33_inf"][i] = heave_added_mass_inf(fit, rho)      # closed form (exact)
     inf["a44_inf"][i] = roll_added_inertia_inf(fit, rho)    # closed form (exact)
     inf["a22_inf"][i] = lim.a22
     inf["a24_inf"][i] = -lim.a42
+    return r.n_multipoles, r.converged
 
 
 def _fill_frank(i: int, wetted: tuple[np.ndarray, np.ndarray], w: np.ndarray, rho: float,

@@ -21,7 +21,8 @@ free-surface wave source at O1 and D0 = dG0/dy the outgoing horizontal wave dipo
 (free_surface.py: PV integrals in closed form with the complex exponential integral E1,
 scipy.special.exp1, branch-corrected). The complex strengths (s0, p) or (d0, q) are found by
 least squares on the Neumann condition at collocation points equally spaced in the mapping
-angle (all frequencies at once by a batched QR); the forces by Gauss-Legendre quadrature of
+angle (all frequencies at once; normal equations from K-independent blocks); the forces by
+Gauss-Legendre quadrature of
 phi n ds in the mapping angle. The far field gives the radiated-wave amplitude ratios
 (heave: abar = K pi |s0|, per unit heave amplitude). Limits omega -> inf (phi = 0 on the
 free surface: basis Re zeta^{-(2m-1)}, Im zeta^{-2m}) are solved the same way.
@@ -38,6 +39,9 @@ from .free_surface import pv_wave_integral
 from .lewis import LewisFit, mapping, mapping_derivative
 
 N_MULTIPOLES = 12
+MULTIPOLE_LADDER = (12, 24, 48, 96)
+CONVERGED_RESIDUAL = 0.03
+CONVERGED_ENERGY = 2e-3
 N_COLLOCATION = 40
 N_QUADRATURE = 48
 
@@ -60,6 +64,9 @@ class MultipoleResult:
     heave_wave_ratio: np.ndarray  # radiated wave amplitude / heave amplitude
     sway_wave_ratio: np.ndarray  # radiated wave amplitude / sway amplitude
     residual: np.ndarray  # (W,) max relative rms residual of the Neumann fits
+    energy_error: np.ndarray  # (W,) |b - rho g^2 Abar^2/omega^3| / max b, heave and sway
+    n_multipoles: int
+    converged: bool
 
 
 @dataclass(frozen=True)
@@ -136,32 +143,82 @@ def _wave_terms(w: np.ndarray, zw: np.ndarray, k: np.ndarray
     return g0, g0_dn, d0, d0_dn
 
 
-def _lstsq(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Batched least squares with column scaling: a (W, P, n), b (P, r) -> x (W, n, r)."""
-    scale = np.linalg.norm(a, axis=1, keepdims=True)
-    scale = np.where(scale > 0.0, scale, 1.0)
-    q, r = np.linalg.qr(a / scale)
-    bb = np.broadcast_to(b, (a.shape[0],) + b.shape).astype(complex)
-    # einsum rather than batched @: these matrices are tiny and BLAS threading only costs
-    x = np.linalg.solve(r, np.einsum("wpi,wpr->wir", np.conj(q), bb))
-    x = x / np.swapaxes(scale, 1, 2)
-    bnorm = np.linalg.norm(bb, axis=1)
-    res = (np.linalg.norm(np.einsum("wpi,wir->wpr", a, x) - bb, axis=1)
-           / np.where(bnorm > 0.0, bnorm, 1.0))
+def _lstsq(c0: np.ndarray, a0: np.ndarray, a1: np.ndarray, km: np.ndarray, b: np.ndarray
+           ) -> tuple[np.ndarray, np.ndarray]:
+    """Least squares for the columns [c0(K), A0 + K M A1] at every frequency at once.
+
+    c0 (W, P) complex (the wave source or dipole), A0, A1 (P, N) real (multipoles), km (W,),
+    b (P, r) real. Normal equations with column scaling, the Gram matrix assembled from
+    K-independent blocks, O(W (N^2 + P N)): the scaled columns are nearly orthogonal on the
+    unit circle (condition numbers 1.2-75 measured up to B/2T = 20 with 96 multipoles), so
+    squaring the condition number costs nothing. Returns x (W, 1+N, r) and the relative rms
+    residual (W, r).
+    """
+    # einsum, not @: the operands are small and BLAS threading only adds overhead here
+    kk = km[:, None, None]
+    g00 = np.einsum("pi,pj->ij", a0, a0)
+    g01 = np.einsum("pi,pj->ij", a0, a1)
+    g11 = np.einsum("pi,pj->ij", a1, a1)
+    gmm = g00[None] + kk * (g01 + g01.T)[None] + kk**2 * g11[None]           # (W, N, N)
+    c0h = np.conj(c0)
+    g0m = np.einsum("wp,pi->wi", c0h, a0) + km[:, None] * np.einsum("wp,pi->wi", c0h, a1)
+    n = a0.shape[1]
+    gram = np.empty((km.size, n + 1, n + 1), dtype=complex)
+    gram[:, 0, 0] = np.sum(np.abs(c0) ** 2, axis=1)
+    gram[:, 0, 1:] = g0m
+    gram[:, 1:, 0] = np.conj(g0m)
+    gram[:, 1:, 1:] = gmm
+    rhs = np.empty((km.size, n + 1, b.shape[1]), dtype=complex)
+    rhs[:, 0, :] = np.einsum("wp,pr->wr", c0h, b)
+    rhs[:, 1:, :] = (np.einsum("pi,pr->ir", a0, b)[None]
+                     + kk * np.einsum("pi,pr->ir", a1, b)[None])
+    d = np.sqrt(np.real(np.einsum("wii->wi", gram)))
+    d = np.where(d > 0.0, d, 1.0)
+    y = np.linalg.solve(gram / (d[:, :, None] * d[:, None, :]), rhs / d[:, :, None])
+    x = y / d[:, :, None]
+    bb = np.sum(b * b, axis=0)[None, :]
+    r2 = (np.real(np.einsum("wir,wij,wjr->wr", np.conj(x), gram, x))
+          - 2.0 * np.real(np.einsum("wir,wir->wr", np.conj(x), rhs)) + bb)
+    res = np.sqrt(np.maximum(r2, 0.0) / np.where(bb > 0.0, bb, 1.0))
     return x, res
 
 
 def solve_lewis(fit: LewisFit, omega: np.ndarray, rho: float, g: float,
-                n_multipoles: int = N_MULTIPOLES) -> MultipoleResult:
-    """Added mass, damping and couplings of a valid Lewis section over omega (rad/s > 0)."""
+                n_multipoles: int | None = None) -> MultipoleResult:
+    """Added mass, damping and couplings of a valid Lewis section over omega (rad/s > 0).
+
+    n_multipoles=None chooses the truncation: 12, 24, 48, 96 multipoles in turn until the
+    Neumann residual (relative rms) is below CONVERGED_RESIDUAL and the pressure damping
+    matches the radiated-wave energy to CONVERGED_ENERGY in heave and sway at every
+    frequency (ship-like sections stop at 12-24; near-plate forms, B/2T < 0.2 or > 5, need
+    48-96). `converged` on the result says whether the last one passed.
+    """
     if not fit.valid:
         raise ValueError(f"invalid Lewis fit: {fit.reason}")
     omega = np.asarray(omega, dtype=float)
+    if n_multipoles is not None:
+        return _solve_lewis(fit, omega, rho, g, n_multipoles)
+    for nm in MULTIPOLE_LADDER:
+        r = _solve_lewis(fit, omega, rho, g, nm)
+        if r.converged:
+            break
+    return r
+
+
+def _energy_error(b: np.ndarray, ratio: np.ndarray, omega: np.ndarray, rho: float,
+                  g: float) -> np.ndarray:
+    """|b - rho g^2 Abar^2/omega^3| relative to the largest |b| over the frequencies (some
+    sections radiate no sway wave at one frequency: a pointwise ratio would be undefined)."""
+    ref = rho * g**2 * ratio**2 / omega**3
+    return np.abs(b - ref) / max(float(np.max(np.abs(b))), 1e-300)
+
+
+def _solve_lewis(fit: LewisFit, omega: np.ndarray, rho: float, g: float, nm: int
+                 ) -> MultipoleResult:
     k = omega**2 / g
     km = k * fit.scale
-    nm = n_multipoles
     col = _contour(fit, _collocation_angles(max(N_COLLOCATION, 3 * nm)))
-    th_q, wt_q = _quadrature(N_QUADRATURE)
+    th_q, wt_q = _quadrature(max(N_QUADRATURE, 2 * nm))
     quad = _contour(fit, th_q)
 
     g0_c, g0_dn_c, d0_c, d0_dn_c = _wave_terms(col.w, col.zw, k)
@@ -171,10 +228,7 @@ def solve_lewis(fit: LewisFit, omega: np.ndarray, rho: float, g: float,
     # heave (symmetric)
     _, _, dn0, dn1 = _multipole_parts(col.zeta, fit, nm, True)
     pot0, pot1, _, _ = _multipole_parts(quad.zeta, fit, nm, True)
-    a_mat = np.concatenate(
-        [g0_dn_c[:, :, None], (dn0[None] + km[:, None, None] * dn1[None]).astype(complex)],
-        axis=2)
-    x3, res3 = _lstsq(a_mat, col.normals[3][:, None])
+    x3, res3 = _lstsq(g0_dn_c, dn0, dn1, km, col.normals[3][:, None])
     # integral of phi n3 ds: source by quadrature, multipoles from precomputed moments
     mom = (wn[3] @ pot0)[None, :] + km[:, None] * (wn[3] @ pot1)[None, :]   # (W, N)
     src3 = np.einsum("wp,p->w", g0_q, wn[3])
@@ -183,11 +237,8 @@ def solve_lewis(fit: LewisFit, omega: np.ndarray, rho: float, g: float,
     # sway and roll (antisymmetric)
     _, _, dn0, dn1 = _multipole_parts(col.zeta, fit, nm, False)
     pot0, pot1, _, _ = _multipole_parts(quad.zeta, fit, nm, False)
-    a_mat = np.concatenate(
-        [d0_dn_c[:, :, None], (dn0[None] + km[:, None, None] * dn1[None]).astype(complex)],
-        axis=2)
     rhs = np.stack([col.normals[2], col.normals[4]], axis=1)
-    xa, resa = _lstsq(a_mat, rhs)
+    xa, resa = _lstsq(d0_dn_c, dn0, dn1, km, rhs)
 
     def force(i: int) -> np.ndarray:
         m = (wn[i] @ pot0)[None, :] + km[:, None] * (wn[i] @ pot1)[None, :]
@@ -205,12 +256,18 @@ def solve_lewis(fit: LewisFit, omega: np.ndarray, rho: float, g: float,
     a24, b24 = split(f2[:, 1])
     a42, b42 = split(f4[:, 0])
     a44, b44 = split(f4[:, 1])
+    ratio3 = k * np.pi * np.abs(x3[:, 0, 0])
+    ratio2 = k * k * np.pi * np.abs(xa[:, 0, 0])
+    residual = np.maximum(res3[:, 0], resa.max(axis=1))
+    energy = np.maximum(_energy_error(b33, ratio3, omega, rho, g),
+                        _energy_error(b22, ratio2, omega, rho, g))
     return MultipoleResult(
         omega=omega, a33=a33, b33=b33, a22=a22, b22=b22, a42=a42, b42=b42,
         a24=a24, b24=b24, a44=a44, b44=b44,
-        heave_wave_ratio=k * np.pi * np.abs(x3[:, 0, 0]),
-        sway_wave_ratio=k * k * np.pi * np.abs(xa[:, 0, 0]),
-        residual=np.maximum(res3[:, 0], resa.max(axis=1)),
+        heave_wave_ratio=ratio3, sway_wave_ratio=ratio2,
+        residual=residual, energy_error=energy, n_multipoles=nm,
+        converged=bool(np.all(residual < CONVERGED_RESIDUAL)
+                       and np.all(energy < CONVERGED_ENERGY)),
     )
 
 
