@@ -295,8 +295,9 @@ def _solve_panels(y: np.ndarray, z: np.ndarray, omega: np.ndarray, rho: float, g
             rhs[:nb, j] = geo.n_i[key]
         sig = np.linalg.solve(mat, np.broadcast_to(rhs, (k.size,) + rhs.shape))
         conds.append(np.linalg.cond(mat, p=1))
-        phi = pot[:, :nb] @ sig                           # (W, N, r) on the body
-        far = _far_field(geo, k, sign, lid) @ sig         # (W, 1, r)
+        # einsum, not batched @ (BLAS threading overhead on small blocks)
+        phi = np.einsum("wnm,wmr->wnr", pot[:, :nb], sig)        # (W, N, r) on the body
+        far = np.einsum("wom,wmr->wor", _far_field(geo, k, sign, lid), sig)   # (W, 1, r)
         for j, key in enumerate(keys):
             for i in keys:
                 f = -2.0 * rho * np.sum(phi[:, :, j] * (geo.n_i[i] * geo.length)[None], axis=1)
