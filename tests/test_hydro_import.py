@@ -16,7 +16,6 @@ xr = pytest.importorskip("xarray")
 from seakeep_model.analysis.transfer import database_rao  # noqa: E402
 from seakeep_model.errors import SeakeepError  # noqa: E402
 from seakeep_model.hydro_import import load_hydro, load_hydro_with_report  # noqa: E402
-from seakeep_model.hydro_import.capytaine import merge_complex  # noqa: E402
 
 RHO, L, B, T = 1025.0, 20.0, 8.0, 2.0
 OMEGA = np.round(np.arange(0.3, 2.26, 0.15), 6)

@@ -117,7 +117,7 @@ def read_radiation(path: Path, rho: float, length: float, first_column: str):
     bd = np.zeros((len(omega), 6, 6))
     a_inf = np.zeros((6, 6)) if np.any(special_inf) else None
     seen = np.zeros(6, dtype=bool)
-    for row, w in zip(t, w_all):
+    for row, w in zip(t, w_all, strict=True):
         i, j = _dof(row[1], path), _dof(row[2], path)
         scale = rho * length ** (3 + _rot(i) + _rot(j))
         if row[0] == 0.0:
@@ -148,7 +148,7 @@ def read_excitation(path: Path, rho: float, g: float, length: float, first_colum
     beta = np.unique(t[:, 1])
     x = np.zeros((len(omega), len(beta), 6), dtype=complex)
     seen = np.zeros(6, dtype=bool)
-    for row, w in zip(t, w_all):
+    for row, w in zip(t, w_all, strict=True):
         i = _dof(row[2], path)
         if np.isfinite(row[5]) and np.isfinite(row[6]):
             val = row[5] + 1j * row[6]
