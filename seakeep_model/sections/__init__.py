@@ -23,9 +23,13 @@ method: "lewis" (Lewis form fitted to B, T, sigma = A/(B T); Ursell-Tasai multip
 waterline lid), "auto" (Lewis where the fit is admissible AND, when offsets are given, the
 Lewis contour lies within lewis_tolerance x max(B/2, T) of them, default 5 %; Frank
 otherwise: a box section (8 % off its Lewis form) gets Frank, Wigley sections (<= 4 %)
-Lewis; the Lewis roll coefficients of a box are 25-300 % off). The method used
-per section is recorded in coef.method ("lewis", "frank" or "dry"); dry sections (beam, draft
-or area 0) give zero coefficients.
+Lewis; the Lewis roll coefficients of a box are 25-300 % off; and Frank too where the
+multipole series does not converge, e.g. B/2T ~ 0.05). The method used per section is
+recorded in coef.method ("lewis", "frank" or "dry"); dry sections (beam, draft or area 0)
+give zero coefficients (also a fully submerged bulb section with zero waterline beam: not
+modelled). Identical sections are solved once. Not done: finite water depth, forward speed
+(strip theory adds it), sections with a zero-thickness centreplane appendage (the Frank
+panels on both sides of y = 0 coincide).
 """
 
 from __future__ import annotations

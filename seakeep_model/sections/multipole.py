@@ -22,11 +22,14 @@ free-surface wave source at O1 and D0 = dG0/dy the outgoing horizontal wave dipo
 scipy.special.exp1, branch-corrected). The complex strengths (s0, p) or (d0, q) are found by
 least squares on the Neumann condition at collocation points equally spaced in the mapping
 angle (all frequencies at once; normal equations from K-independent blocks); the forces by
-Gauss-Legendre quadrature of
-phi n ds in the mapping angle. The far field gives the radiated-wave amplitude ratios
-(heave: abar = K pi |s0|, per unit heave amplitude). Limits omega -> inf (phi = 0 on the
-free surface: basis Re zeta^{-(2m-1)}, Im zeta^{-2m}) are solved the same way.
-No irregular frequencies (the multipoles are outside the body).
+Gauss-Legendre quadrature of phi n ds in the mapping angle. The far field gives the
+radiated-wave amplitude ratios (heave: abar = K pi |s0|, per unit heave amplitude).
+Truncation: 12, 24, 48 or 96 multipoles, the first that meets the residual and energy
+tolerances (solve_lewis); near-plate forms (B/2T < 0.2 or > 5) need the larger ones, and
+B/2T ~ 0.05 does not converge at 96 (reported; compute_sections then uses Frank).
+Limits omega -> inf (phi = 0 on the free surface: basis Re zeta^{-(2m-1)}, Im zeta^{-2m})
+are solved the same way. No irregular frequencies (the multipoles are outside the body).
+Cost: about 15 ms CPU per section for 200 frequencies at 12 multipoles (exp1 dominates).
 """
 
 from __future__ import annotations
