@@ -111,3 +111,5 @@ def test_wetted_contour_cuts_at_the_waterline_and_closes_the_keel():
     assert z[-1] == 0.0 and y[-1] == pytest.approx(3.0)
     with pytest.raises(SeakeepError, match="strictly decreasing"):
         wetted_contour(np.array([1.0, 1.0]), np.array([0.0, 1.0]))
+    with pytest.raises(SeakeepError, match="appendage"):         # a skeg of no thickness
+        wetted_contour(np.array([0.0, 0.0, 2.0, 2.0]), np.array([3.0, 2.0, 1.0, 0.0]))

@@ -119,6 +119,9 @@ def wetted_contour(y: np.ndarray, z: np.ndarray, index: int | None = None
         zs = np.concatenate([[zs[0]], zs])
     if yw <= 0.0:
         raise SeakeepError(f"{where}zero waterline beam: no close-fit solution")
+    if np.any((ys[1:-1] <= 0.0) & (ys[:-2] <= 0.0)):
+        raise SeakeepError(f"{where}zero-thickness centreplane appendage (several offsets at "
+                           "y = 0): give it a thickness or leave it out")
     return ys, zs
 
 
