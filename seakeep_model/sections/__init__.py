@@ -28,8 +28,8 @@ multipole series does not converge, e.g. B/2T ~ 0.05). The method used per secti
 recorded in coef.method ("lewis", "frank" or "dry"); dry sections (beam, draft or area 0)
 give zero coefficients (also a fully submerged bulb section with zero waterline beam: not
 modelled). Identical sections are solved once. Not done: finite water depth, forward speed
-(strip theory adds it), sections with a zero-thickness centreplane appendage (the Frank
-panels on both sides of y = 0 coincide).
+(strip theory adds it), zero-thickness centreplane appendages (refused with an error: the
+Frank panels on both sides of y = 0 would coincide).
 """
 
 from __future__ import annotations
