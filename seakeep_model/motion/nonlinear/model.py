@@ -427,7 +427,12 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     qt = qt - m * g * x_g
     # roll: GZ + GM variation; its potential also acts on heave and pitch
     gm_t = i_t / vol + zg - mom1 / vol
-    dgm = pi["model.roll.wave_gm"] * (gm_t - gm0)
+    # reference: the same expression in calm water at rest (so dgm = 0 there exactly; it
+    # differs from the exact-offsets gm0 by the spline error of b = Q'', < 0.5 %)
+    u_def = np.array([v.start for v in inputs])
+    u_def[[1, 2]] = 0.0
+    gm_ref = float(ca.Function("nl_gm", [x, u], [gm_t])(np.zeros(7), u_def))
+    dgm = pi["model.roll.wave_gm"] * (gm_t - gm_ref)
     phc = _clamp(ph, -phi_max, phi_max)
     pot = f_pi(phc)
     gz = ca.jacobian(pot, ph)
@@ -533,7 +538,8 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
         "stations": xs.tolist(),
         "forefoot_station": i_ff, "forefoot_x": float(xs[i_ff]),
         "bow_x": x_bow, "bow_freeboard": fb_bow,
-        "gm0": gm0, "roll_natural_frequency": w_phi, "roll_damping_source": roll_src,
+        "gm0": gm0, "gm_reference": gm_ref, "roll_natural_frequency": w_phi,
+        "roll_damping_source": roll_src,
         "heave_natural_frequency": float(omega_ref) if opt.omega_ref is None else None,
         "tables": {"immersion_step": float(tb.h[1] - tb.h[0]),
                    "added_mass_step": float(tb.h_am[1] - tb.h_am[0]),
