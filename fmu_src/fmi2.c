@@ -263,8 +263,7 @@ fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *state)
 {
     CHECK("fmi2GetFMUstate", SK_S_ANY & ~SK_S_ERROR);
     if (!state) return (fmi2Status)sk_fail(W(c)->s, SK_ERROR);
-    if (*state) return (fmi2Status)sk_state_copy_into(W(c)->s, *state);
-    *state = sk_state_new(W(c)->s);
+    *state = sk_state_update(W(c)->s, *state);
     return *state ? fmi2OK : fmi2Error;
 }
 

@@ -376,8 +376,7 @@ fmi3Status fmi3GetFMUState(fmi3Instance c, fmi3FMUState *state)
 {
     CHECK("fmi3GetFMUState", SK_S_ANY & ~SK_S_ERROR);
     if (!state) return FAIL("fmi3GetFMUState: NULL argument%s", "");
-    if (*state) return (fmi3Status)sk_state_copy_into(W(c)->s, *state);
-    *state = sk_state_new(W(c)->s);
+    *state = sk_state_update(W(c)->s, *state);
     return *state ? fmi3OK : fmi3Error;
 }
 

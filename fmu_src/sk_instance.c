@@ -546,13 +546,17 @@ void *sk_state_new(sk_instance *s)
     return block;
 }
 
-int sk_state_copy_into(sk_instance *s, void *snapshot)
+void *sk_state_update(sk_instance *s, void *snapshot)
 {
     size_t have;
+    if (!snapshot) return sk_state_new(s);
     memcpy(&have, snapshot, sizeof have);
-    if (have != sk_state_size(s)) return error(s, "fmiGetFMUstate: state of another size");
+    if (have != sk_state_size(s)) {      /* e.g. taken before the sea was synthesised */
+        sk_state_free(snapshot);
+        return sk_state_new(s);
+    }
     save_into(s, (char *)snapshot + sizeof(size_t));
-    return SK_OK;
+    return snapshot;
 }
 
 static int restore_bytes(sk_instance *s, const char *buf, size_t size, const char *fn)

@@ -85,7 +85,7 @@ int sk_do_step(sk_instance *s, double t, double h);
 
 /* State save/restore.  A saved state is an opaque heap block. */
 void *sk_state_new(sk_instance *s);                         /* snapshot, NULL on failure */
-int sk_state_copy_into(sk_instance *s, void *snapshot);     /* overwrite an old snapshot */
+void *sk_state_update(sk_instance *s, void *snapshot);     /* overwrite or replace one */
 int sk_state_restore(sk_instance *s, const void *snapshot);
 void sk_state_free(void *snapshot);
 size_t sk_state_size(const sk_instance *s);

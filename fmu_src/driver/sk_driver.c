@@ -99,6 +99,31 @@ static int check(void)
     free(buf);
     fmi2FreeFMUstate(a, &st);
     fmi2FreeFMUstate(a, &st2);
+    /* a state taken before initialisation (no sea components) reused after it */
+    {
+        fmi2Component d = fmi2Instantiate("d", fmi2CoSimulation, SK_MODEL.token, "", &CALLBACKS,
+                                          fmi2False, fmi2False);
+        fmi2FMUstate s0 = NULL;
+        fmi2ValueReference spec = vr_of("sea.spectrum");
+        fmi2Integer one = 1;
+        fmi2Real two = 2.0, y1, y2;
+        EXPECT(fmi2GetFMUstate(d, &s0) == fmi2OK, "state before init");
+        fmi2SetupExperiment(d, fmi2False, 0.0, 0.0, fmi2False, 0.0);
+        fmi2EnterInitializationMode(d);
+        fmi2SetInteger(d, &spec, 1, &one);
+        fmi2SetReal(d, &hs, 1, &two);
+        EXPECT(fmi2ExitInitializationMode(d) == fmi2OK, "irregular sea init");
+        for (i = 0, t = 0.0; i < 10; i++, t += 0.1) fmi2DoStep(d, t, 0.1, fmi2True);
+        EXPECT(fmi2GetFMUstate(d, &s0) == fmi2OK, "reuse a state of another size");
+        for (i = 0; i < 10; i++) fmi2DoStep(d, t + 0.1 * i, 0.1, fmi2True);
+        fmi2GetReal(d, &heave, 1, &y1);
+        EXPECT(fmi2SetFMUstate(d, s0) == fmi2OK, "restore");
+        for (i = 0; i < 10; i++) fmi2DoStep(d, t + 0.1 * i, 0.1, fmi2True);
+        fmi2GetReal(d, &heave, 1, &y2);
+        EXPECT(y1 == y2 && y1 != 0.0, "irregular-sea state round trip");
+        fmi2FreeFMUstate(d, &s0);
+        fmi2FreeInstance(d);
+    }
     /* bad values and calls */
     n_errors_logged = 0;
     EXPECT(fmi2SetReal(b, &amp, 1, &nan) == fmi2Error, "NaN input");
