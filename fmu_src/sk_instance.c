@@ -92,6 +92,7 @@ static void set_starts(sk_instance *s)
     s->travel_ref = 0.0;
     s->travel_t = 0.0;
     s->dirty = 1;
+    s->fill_valid = 0;
     s->sea.cache_valid = 0;
     s->sea.reg_valid = 0;
 }
@@ -205,6 +206,17 @@ static double travel_at(const sk_instance *s, double t)
     return s->travel_ref + role(s, SK_ROLE_SHIP_SPEED, 0.0) * (t - s->travel_t);
 }
 
+/* The wave runtime's internal inputs at time t. They depend only on t and on the inputs and
+ * parameters, so they are kept until t changes or anything is set (the Newton iterations of
+ * one stage, and the Jacobian at the start of a step, reuse them: same values, less work). */
+static void fill(sk_instance *s, double t)
+{
+    if (s->fill_valid && s->fill_t == t) return;
+    sk_sea_fill(s->m, &s->sea, t, travel_at(s, t), s->v);
+    s->fill_t = t;
+    s->fill_valid = 1;
+}
+
 /* ---- the model functions ------------------------------------------------------------ */
 
 static int call(sk_instance *s, const sk_function *f, const double *x, double *out)
@@ -229,7 +241,7 @@ static int update(sk_instance *s)
 {
     const sk_model *m = s->m;
     if (!s->dirty) return SK_OK;
-    sk_sea_fill(m, &s->sea, s->time, travel_at(s, s->time), s->v);
+    fill(s, s->time);
     if (call(s, &m->ode, s->v + OFF_X(m), s->v + OFF_DX(m)) || call(s, &m->out, s->v, s->v + OFF_Y(m)))
         return error(s, "model evaluation failed at t = %g s", s->time);
     if (!all_finite(s->v + OFF_DX(m), m->nx) || !all_finite(s->v + OFF_Y(m), m->ny))
@@ -241,7 +253,7 @@ static int update(sk_instance *s)
 static int rhs_cb(void *ctx, double t, const double *x, double *f)
 {
     sk_instance *s = ctx;
-    sk_sea_fill(s->m, &s->sea, t, travel_at(s, t), s->v);
+    fill(s, t);
     return call(s, &s->m->ode, x, f);
 }
 
@@ -251,7 +263,7 @@ static int jac_cb(void *ctx, double t, const double *x, double *J)
     const sk_model *m = s->m;
     const long long *sp = m->jac_x.sparsity_out(0);
     int n = m->nx, c, k;
-    sk_sea_fill(m, &s->sea, t, travel_at(s, t), s->v);
+    fill(s, t);
     if (call(s, &m->jac_x, x, s->jac_buf)) return 1;
     memset(J, 0, (size_t)n * (size_t)n * sizeof(double));
     if (sp[2] == 1 && sp[0] * sp[1] > 1) {          /* CasADi's dense flag */
@@ -334,6 +346,7 @@ int sk_set(sk_instance *s, const char *fn, unsigned int vr, int type, double val
     }
     s->v[var->offset] = value;
     s->dirty = 1;
+    s->fill_valid = 0;
     return SK_OK;
 }
 
@@ -346,6 +359,7 @@ int sk_enter_init(sk_instance *s, double start_time)
     s->travel_t = start_time;
     s->state = SK_S_INIT;
     s->dirty = 1;
+    s->fill_valid = 0;
     return SK_OK;
 }
 
@@ -394,6 +408,7 @@ int sk_exit_init(sk_instance *s)
     int st = synthesize_sea(s);
     if (st != SK_OK) return st;
     s->dirty = 1;
+    s->fill_valid = 0;
     st = update(s);
     if (st != SK_OK) return st;
     s->state = s->is_cs ? SK_S_STEP : SK_S_EVENT;
@@ -590,6 +605,7 @@ static int restore_bytes(sk_instance *s, const char *buf, size_t size, const cha
     s->travel_t = h.travel_t;
     s->sea.cache_valid = 0;
     s->sea.reg_valid = 0;
+    s->fill_valid = 0;
     s->dirty = 1;
     return SK_OK;
 }

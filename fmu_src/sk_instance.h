@@ -42,6 +42,8 @@ typedef struct sk_instance {
     double *start_v;         /* start values (for reset) */
     double travel_ref, travel_t;   /* ship travel X(t) = travel_ref + U (t - travel_t) */
     int dirty;               /* internals/outputs not yet evaluated at (time, x, u, p) */
+    int fill_valid;          /* the wave runtime's values in v are those of time fill_t */
+    double fill_t;
     sk_sea sea;
 
     /* CasADi work memory (sized for the largest of ode, jac_x, out) */
