@@ -97,6 +97,14 @@ component. Same parameters give bit-identical results in FMI 2 and 3.</p>
 {fits}
 </table>
 <p>{rad.get('n_states', '?')} radiation states.</p>
+<h2>Value references</h2>
+<p>0 time (FMI 3 only); 10000+ parameters (runtime sea.* and solver.max_step first, then the
+model's); 20000+ inputs; 30000+ outputs; 40000+ continuous states; 50000+ their
+derivatives; 60000+ internal inputs filled by the wave runtime (excitation.*,
+wave.elevation.&lt;point&gt;). Parameters with variability "fixed" can be set before
+initialisation only; "tunable" ones and inputs during the run. Bad values (NaN, out of
+range), unknown value references and calls out of order return an error with a log message
+naming the variable.</p>
 <h2>Variables</h2>
 <table border="1"><tr><th>vr</th><th>name</th><th>causality</th><th>variability</th>
 <th>type</th><th>unit</th><th>start</th><th>description</th></tr>
