@@ -60,7 +60,8 @@ def model_identifier(name: str) -> str:
     return ident if ident[0].isalpha() else "ship_" + ident
 
 
-def _documentation(model, table: VariableTable, name: str, fmi_version: int) -> str:
+def _documentation(model, table: VariableTable, name: str, fmi_version: int,
+                   unstable: list[tuple[float, float]]) -> str:
     def start(v) -> str:
         return "" if v.causality == "output" or v.local in ("derivative", "internal") \
             else f"{v.start:g}"
@@ -91,6 +92,13 @@ interpolated in frequency, heading and speed. Co-Simulation steps with a 2-stage
 Jacobian, substeps of at most <code>solver.max_step</code>. Irregular seas (parameters
 sea.*) are synthesised at initialisation from the seed; the regular-wave inputs add one
 component. Same parameters give bit-identical results in FMI 2 and 3.</p>
+<h2>Stability at rest</h2>
+<p>{"Stable (all eigenvalues of the linearisation at rest have negative real parts, or "
+    "zero for the free horizontal modes) at every tabulated speed." if not unstable else
+    "UNSTABLE at " + ", ".join(f"ship.speed = {u:g} m/s (growth rate {g:.3g} 1/s)"
+                                 for u, g in unstable)
+    + ": the motions grow; the weak spring model.spring.period_s may stabilise the "
+      "horizontal modes."}</p>
 <h2>Radiation fit</h2>
 <table border="1"><tr><th>pair</th><th>order</th><th>relative error</th>
 <th>passivity enforced</th></tr>
@@ -116,6 +124,32 @@ naming the variable.</p>
 
 
 LARGE_SOURCE = 1_000_000   # bytes: generated code this big is compiled at -O1 (see below)
+
+
+def stability_check(model) -> list[tuple[float, float]]:
+    """(speed, largest real part of the eigenvalues, 1/s) of the model linearised at rest
+    (x = 0, default inputs and parameters) at each speed of the excitation table, where that
+    real part is > 1e-6: the model itself is unstable there (the FMU will follow it)."""
+    import numpy as np
+
+    names = [v.name for v in model.inputs]
+    x = np.zeros(len(model.states))
+    p = np.array([v.start for v in model.parameters], dtype=float)
+    speeds = [0.0]
+    if "ship.speed" in names:
+        speeds = sorted({0.0, *map(float, np.asarray(model.excitation.speed))})
+    bad = []
+    for speed in speeds:
+        u = np.array([v.start for v in model.inputs], dtype=float)
+        if "ship.speed" in names:
+            u[names.index("ship.speed")] = speed
+        jac = np.asarray(model.ode_jac_x(x, u, p), dtype=float)
+        if not np.all(np.isfinite(jac)):
+            continue
+        growth = float(np.max(np.linalg.eigvals(jac).real)) if jac.size else 0.0
+        if growth > 1e-6:
+            bad.append((speed, growth))
+    return bad
 
 
 def compile_shared(build: Path, sources: list[str], output: Path, defines: list[str],
@@ -205,6 +239,10 @@ def build_fmu(model, out_path, fmi_version: int = 2, *, name: str | None = None,
             f"{model.ny} outputs")
         table, sources, defines, token = generate_sources(model, build, fmi_version, name,
                                                           max_step)
+        unstable = stability_check(model)
+        for speed, growth in unstable:
+            say(f"warning: the model is unstable at rest at ship.speed = {speed:g} m/s "
+                f"(eigenvalue real part +{growth:.3g} 1/s): motions will grow")
         say(f"compiling {len(sources)} C files")
         lib = build / f"{ident}.so"
         compile_shared(build, sources, lib, defines)
@@ -220,8 +258,8 @@ def build_fmu(model, out_path, fmi_version: int = 2, *, name: str | None = None,
         files: dict[str, bytes] = {
             "modelDescription.xml": md,
             f"binaries/{PLATFORM[fmi_version]}/{ident}.so": lib.read_bytes(),
-            "documentation/index.html": _documentation(model, table, name,
-                                                       fmi_version).encode(),
+            "documentation/index.html": _documentation(model, table, name, fmi_version,
+                                                       unstable).encode(),
             "extra/OspModelDescription.xml": osp,
         }
         for f in sorted(p.name for p in build.iterdir() if p.suffix in (".c", ".h")):

@@ -221,3 +221,18 @@ def test_short_crested_sea_at_speed_equals_python_simulator(fmus, model):
     for name in ("motion.heave", "motion.roll", "motion.pitch", "motion.sway", "motion.yaw"):
         ref = py[name].values
         assert np.max(abs(fm[name] - ref)) < 1e-12 * np.ptp(ref), name
+
+
+def test_build_reports_an_unstable_model(fmus, model):
+    """The builder linearises the model at rest at each tabulated speed and reports growth.
+    The synthetic model is stable at U = 0 and, without a rudder or the weak spring, has a
+    real sway-yaw eigenvalue > 0 ahead (strip-theory speed terms: the directional
+    instability of a bare hull); the FMU's documentation says so."""
+    import zipfile
+
+    from build_fmu.build import stability_check
+
+    bad = dict(stability_check(model))
+    assert 0.0 not in bad and bad.get(5.0, 0.0) > 0.0
+    with zipfile.ZipFile(fmus[2]) as z:
+        assert "UNSTABLE at ship.speed = 5 m/s" in z.read("documentation/index.html").decode()
