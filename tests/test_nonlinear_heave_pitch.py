@@ -294,3 +294,24 @@ def test_bow_emergence_and_slamming_grow_with_wave_amplitude():
     assert rough.max_reentry_velocity > 0.093 * math.sqrt(G * hull.length)
     ratio = [out[a][1]["motion.heave"][1] / a for a in (1.0, 2.0)]
     assert ratio[1] / ratio[0] > 1.05
+
+
+def test_hull_girder_bending_in_calm_water(wigley):
+    """Calm water at equilibrium: with the default (displacement-like) mass distribution the
+    net load and bending moment vanish (1e-6 of rho g V L); with a uniform mass m/L the
+    parabolic buoyancy of the Wigley hull (A ~ 1 - (2x/L)^2) hogs it by exactly
+    M(0) = rho g V L / 32 (1 %: Simpson over 21 stations) and the moment closes at the bow
+    (1 % of M(0))"""
+    from seakeep_model.motion.nonlinear.analysis import hull_girder_loads
+
+    hull, nl = wigley
+    m = nl.model
+    ds = simulate(m, 0.2, 0.1, x0=equilibrium(m))
+    scale = hull.rho * G * hull.hydrostatics.volume * hull.length
+    x, _, moment = hull_girder_loads(ds, m)
+    assert np.max(np.abs(moment)) < 1e-6 * scale
+    uniform = np.full(len(x), hull.mass / hull.length)
+    x, _, moment = hull_girder_loads(ds, m, uniform)
+    mid = int(np.argmin(np.abs(x)))
+    assert moment[0, mid] == pytest.approx(scale / 32.0, rel=0.01)
+    assert abs(moment[0, -1]) < 0.01 * scale / 32.0

@@ -4,6 +4,7 @@ the linear heave-pitch response of the same hull for comparison."""
 from __future__ import annotations
 
 import numpy as np
+from scipy.integrate import cumulative_simpson
 
 from seakeep_model.errors import SeakeepError
 
@@ -65,3 +66,36 @@ def linear_heave_pitch(db, omega: float, heading_deg: float, speed: float = 0.0
                                                       np.array([heading_deg]), speed)[0, idx]
     z = -(we**2) * (mm + a) + 1j * we * b + c
     return np.linalg.solve(z, f)
+
+
+def hull_girder_loads(ds, model, mass_per_length: np.ndarray | None = None,
+                      g: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Shear force and bending moment along the hull from a simulation (Chu's nonuniform beam).
+
+    The net load per unit length along body z (+ down) is the model's hydrodynamic output
+    section.sNN.load plus the inertia and weight of the hull's mass distribution,
+        q(x, t) = load(x, t) + m_s(x) (g cos(theta) - (Z'' cos(theta) - x theta'')),
+    integrated from the aft end: V(x) = int_{x_aft}^{x} q, M(x) = int_{x_aft}^{x} V
+    (cumulative Simpson over the stations). M > 0 is hogging (ends pushed down, midship up).
+    mass_per_length (S,) kg/m: default the calm-water displacement distribution scaled to the
+    model's mass, m A0(x) / V (then the still-water moment is zero and M is the wave-induced
+    part). Returns (x (S,), shear (T, S) N, moment (T, S) N m). The closure V, M -> 0 at the
+    bow holds only for a mass distribution with the model's mass, centre and pitch inertia.
+    """
+    x = np.asarray(model.info["stations"], dtype=float)
+    g = float(model.info.get("g", 9.81)) if g is None else float(g)
+    names = [f"section.s{i:02d}.load" for i in range(len(x))]
+    load = np.column_stack([ds[n].values for n in names])                 # (T, S)
+    if mass_per_length is None:
+        mass_per_length = np.asarray(model.info["mass_distribution"], dtype=float)
+    ms = np.asarray(mass_per_length, dtype=float)
+    if ms.shape != x.shape:
+        raise SeakeepError(f"hull_girder_loads: mass_per_length needs {len(x)} values (one per "
+                           "station)")
+    th = ds["motion.pitch"].values[:, None]
+    az = ds["acceleration.heave"].values[:, None] * np.cos(th) \
+        - x[None, :] * ds["acceleration.pitch"].values[:, None]
+    q = load + ms[None, :] * (g * np.cos(th) - az)
+    shear = cumulative_simpson(q, x=x, axis=1, initial=0.0)
+    moment = cumulative_simpson(shear, x=x, axis=1, initial=0.0)
+    return x, shear, moment

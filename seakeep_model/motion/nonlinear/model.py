@@ -291,8 +291,8 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     omega_ref = float(opt.omega_ref) if opt.omega_ref else None
     # calm-water GM from the tables (consistent with the model's GM(t))
     j0 = int(np.argmin(np.abs(tb.h)))
-    a_c = tb.moments[:, 0, j0]
-    vol0 = float(wq @ a_c)
+    area_calm = tb.moments[:, 0, j0]
+    vol0 = float(wq @ area_calm)
     zb0 = float(wq @ tb.moments[:, 1, j0]) * zs / vol0
     gm0 = float(wq @ tb.b_exact[:, j0] ** 3) / 12.0 / vol0 + zg - zb0
     inertia_r, w_phi, b1, bq, roll_src = _roll_data(hull, tb, gm0, opt)
@@ -434,7 +434,7 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     gm_ref = float(ca.Function("nl_gm", [x, u], [gm_t])(np.zeros(7), u_def))
     dgm = pi["model.roll.wave_gm"] * (gm_t - gm_ref)
     phc = _clamp(ph, -phi_max, phi_max)
-    pot = f_pi(phc)
+    pot = 0.5 * (f_pi(phc) + f_pi(-phc))     # exactly even: GZ(0) = 0 to the last bit
     gz = ca.jacobian(pot, ph)
     v_c = m * g * dgm * (1 - ca.cos(ph))
     grad_c = ca.gradient(v_c, ca.vertcat(zz, th))
@@ -502,10 +502,21 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
                                 hfd > pi["model.slamming.threshold"]), 1.0, 0.0))
     out("event.green_water", "1", "1 while the relative bow motion exceeds the freeboard",
         ca.if_else(hb > fb_bow, 1.0, 0.0))
+    # convective part U d/dx (m' w) of the apparent-mass load per unit length, by second-order
+    # finite differences over the stations (one-sided at the ends)
+    mw = [cols["mp"][i] * cols["w"][i] for i in range(n_st)]
     for i in range(n_st):
+        if i == 0:
+            lo, hi = 0, 1
+        elif i == n_st - 1:
+            lo, hi = n_st - 2, n_st - 1
+        else:
+            lo, hi = i - 1, i + 1
+        d_mw = (mw[hi] - mw[lo]) / float(xs[hi] - xs[lo])
         out(f"section.s{i:02d}.load", "N/m", f"hydrodynamic load per unit length along body z "
             f"at x = {xs[i]:.4g} m (+ down)", cols["fB"][i] * c + cols["fFK"][i] * c
-            + cols["fm"][i] - cols["mp"][i] * (acc[0] * c - float(xs[i]) * acc[1]))
+            + cols["fm"][i] - cols["mp"][i] * (acc[0] * c - float(xs[i]) * acc[1])
+            + speed * c * d_mw)
     y = ca.vertcat(*ys)
 
     ode = ca.Function("ode", [x, u, p], [xdot], ["x", "u", "p"], ["xdot"])
@@ -536,6 +547,7 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
         "source": getattr(hull, "source", ""),
         "points": {},
         "stations": xs.tolist(),
+        "mass_distribution": (m * area_calm / vol0).tolist(),   # kg/m, like the displacement
         "forefoot_station": i_ff, "forefoot_x": float(xs[i_ff]),
         "bow_x": x_bow, "bow_freeboard": fb_bow,
         "gm0": gm0, "gm_reference": gm_ref, "roll_natural_frequency": w_phi,
