@@ -23,6 +23,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.interpolate import CubicSpline
 
 from seakeep_model.errors import SeakeepError
 
@@ -75,18 +76,24 @@ class SectionTable:
     def at(self, omega_e: np.ndarray) -> dict[str, np.ndarray]:
         """The coefficients at |omega_e| (any shape Q): dict name -> (S, *Q) arrays.
 
-        Linear interpolation in frequency; outside the grid the end values are held
-        (the grid should cover the encounter frequencies used; `hydro_database` makes it so).
+        Cubic-spline interpolation in log(omega) (not-a-knot; linear for a 2- or 3-point
+        grid); outside the grid the end values are held (the grid should cover the
+        encounter frequencies used; `hydro_database` makes it so). A spline, not
+        piecewise-linear: the kinks of linear interpolation are not a causal A/B pair, cost
+        ~1 % near the peaks of B on a 100-point grid, and push the rational radiation fits
+        of the time domain to higher orders.
         """
         we = np.abs(np.asarray(omega_e, dtype=float))
-        flat = we.reshape(-1)
-        w = self.omega
-        j = np.clip(np.searchsorted(w, flat) - 1, 0, len(w) - 2)
-        t = np.clip((flat - w[j]) / (w[j + 1] - w[j]), 0.0, 1.0)
+        flat = np.log(np.clip(we.reshape(-1), self.omega[0], self.omega[-1]))
+        lw = np.log(self.omega)
         out = {}
         for name in COEF_NAMES:
-            v = getattr(self, name)
-            out[name] = (v[:, j] * (1.0 - t) + v[:, j + 1] * t).reshape((v.shape[0],) + we.shape)
+            v = np.asarray(getattr(self, name), dtype=float)
+            if len(lw) >= 4:
+                vq = CubicSpline(lw, v, axis=1)(flat)
+            else:
+                vq = np.stack([np.interp(flat, lw, row) for row in v])
+            out[name] = vq.reshape((v.shape[0],) + we.shape)
         return out
 
 

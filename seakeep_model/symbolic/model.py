@@ -83,7 +83,6 @@ from seakeep_model.motion.excitation import ExcitationTable
 from seakeep_model.motion.radiation import (
     DEFAULT_MAX_ORDER,
     DEFAULT_THRESHOLD,
-    DEFAULT_TOL,
     RadiationStateSpace,
     SpeedStateSpace,
     fit_radiation,
@@ -141,6 +140,15 @@ class RudderOptions:
     max_angle: float
 
 
+# Zero-speed kernel fit tolerance (normalised, response-weighted L2 error). The response
+# weights are compressed (radiation.WEIGHT_EXPONENT), so the error at a lightly damped
+# resonance counts less than the response error it causes: on the Wigley hull (potential
+# roll damping only) tol 0.02 stopped sway and roll at order 4 and left 9-13 % response
+# errors at roll resonance (the sway kernel enters the roll mode about the waterline); 0.005
+# gives <= 0.4 % in sway/roll/yaw/heave and 1 % in pitch for 8 more states (36 in all).
+MODEL_FIT_TOL = 0.005
+
+
 @dataclass(frozen=True)
 class ModelOptions:
     """Options of build_model.
@@ -168,7 +176,7 @@ class ModelOptions:
     speed_terms: str = "fitted"
     speed_fit: SpeedStateSpace | None = None
     depth: float = float("inf")
-    fit_tol: float = DEFAULT_TOL
+    fit_tol: float = MODEL_FIT_TOL
     speed_fit_tol: float = 0.005
     fit_max_order: int = DEFAULT_MAX_ORDER
     fit_threshold: float = DEFAULT_THRESHOLD
