@@ -1,8 +1,10 @@
 """hydro_import: a real Capytaine dataset (coarse box barge) -> HydroDatabase -> model / FMU.
 
-One Capytaine run per session (module fixture, ~4 s): a 20 x 8 x 2 m box barge, 68 panels,
-no lid, 14 frequencies 0.3..2.25 rad/s plus omega = inf, two wave directions; then the same
-data through Capytaine's own netCDF and WAMIT writers.
+One Capytaine run per module (fixture, ~2 s): a 20 x 8 x 2 m box barge, 68 hull panels and a
+27-panel lid at z = -0.2 m (irregular-frequency removal), 14 frequencies 0.3..2.25 rad/s
+plus omega = inf, two wave directions; then the same data through Capytaine's own netCDF
+and WAMIT writers. A second, lid-less run shows the irregular frequency (2.46 rad/s for
+this box: omega^2 = g k coth(k T), k = pi sqrt(1/L^2 + 1/B^2)).
 """
 
 from __future__ import annotations
@@ -23,12 +25,13 @@ MU = (90.0, 135.0)                       # DESIGN headings; Capytaine beta = -mu
 S = np.array([1.0, -1.0, -1.0, 1.0, -1.0, -1.0])   # Capytaine dofs -> body dofs
 
 
-def barge_dataset(omega=OMEGA, mu=MU) -> xr.Dataset:
+def barge_dataset(omega=OMEGA, mu=MU, lid: bool = True) -> xr.Dataset:
     cpt.set_logging("ERROR")
     mesh = cpt.mesh_parallelepiped(size=(L, B, 2 * T), center=(0, 0, 0), resolution=(10, 4, 2),
-                                   name="barge")
-    body = cpt.FloatingBody(mesh=mesh, dofs=cpt.rigid_body_dofs(rotation_center=(0, 0, 0)),
-                            center_of_mass=(0, 0, -0.5), name="barge").immersed_part()
+                                   name="barge").immersed_part()
+    body = cpt.FloatingBody(mesh=mesh, lid_mesh=mesh.generate_lid(z=-0.1 * T) if lid else None,
+                            dofs=cpt.rigid_body_dofs(rotation_center=(0, 0, 0)),
+                            center_of_mass=(0, 0, -0.5), name="barge")
     body.inertia_matrix = body.compute_rigid_body_inertia(rho=RHO)
     body.hydrostatic_stiffness = body.compute_hydrostatic_stiffness(rho=RHO)
     test = xr.Dataset(coords={"omega": np.concatenate([omega, [np.inf]]),
@@ -133,3 +136,192 @@ def test_netcdf_and_wamit_files_give_the_same_motions(ds, tmp_path):
         scale = np.max(np.abs(x), axis=0) + 1e-12
         assert np.all(np.abs(x_nc - x) <= 1e-12 * scale + 1e-15)
         assert np.all(np.abs(x_w - x) <= 1e-4 * scale)
+
+
+# ---- time domain (symbolic model) and FMU against Capytaine's RAO -------------------------
+
+CASES = ((135.0, 0.75), (90.0, 1.35))   # oblique below heave resonance; beam at roll resonance
+DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+
+
+@pytest.fixture(scope="module")
+def model(db):
+    from seakeep_model.symbolic import ModelOptions, build_model
+
+    return build_model(db, ModelOptions(fit_max_order=6))
+
+
+def harmonic_fit(t, y, w):
+    """c of y ~ Re{c e^{i w t}} + offset + drift (least squares)."""
+    basis = np.column_stack([np.cos(w * t), -np.sin(w * t), np.ones_like(t), t])
+    coef = np.linalg.lstsq(basis, y, rcond=None)[0]
+    return coef[0] + 1j * coef[1]
+
+
+def fitted_rao(db, rad, mu, w):
+    """Steady state of the fitted model: (-w^2 (M + A_inf) + i w K_fit(iw) + C) x = X."""
+    k = rad.kernel(np.array([w]))[0]
+    z = -(w**2) * (db.mass_matrix + rad.a_inf) + 1j * w * k + db.restoring
+    x_exc = db.excitation[0, list(db.heading_deg).index(mu), list(db.omega).index(w)]
+    return np.linalg.solve(z, x_exc)
+
+
+def significant(ref):
+    """DOFs whose response is not zero by symmetry (> 1e-6 of the largest)."""
+    return [j for j in range(6) if abs(ref[j]) > 1e-6 * np.max(np.abs(ref))]
+
+
+def test_time_domain_matches_capytaine_rao(ds, db, model):
+    """Regular wave, zero speed, through the symbolic model's Python simulator (SDIRK2,
+    100 steps per period, 45 periods, 5-period ramp, amplitude/phase by least squares over the
+    last 12 periods): every non-zero dof within 3 % of Capytaine's own RAO (complex error,
+    amplitude AND phase). Budget: the radiation fit changes the steady RAO by at most 2.5 %
+    at these points (asserted first, from the fitted kernel in the frequency domain; the
+    worst is heave at 1.35 rad/s, 2.2 %), SDIRK2's phase error (w h)^2/12 ~ 3e-4 and the
+    harmonic fit of the decayed transient (< 0.3 %) take the rest. Heave/pitch fits of this
+    coarse data are 5-15 % (weighted L2) and reach 4-7 % RAO error near heave resonance
+    at 1.5-1.8 rad/s, so these cases avoid it (a limitation of motion.radiation's fit)."""
+    from seakeep_model.motion.timedomain import regular_wave, simulate
+
+    for mu, w in CASES:
+        ref = capytaine_rao(ds, mu)[list(OMEGA).index(w)]
+        pred = fitted_rao(db, model.radiation, mu, w)
+        for j in significant(ref):
+            assert abs(pred[j] - ref[j]) < 0.025 * abs(ref[j]), (mu, w, DOFS[j])
+        period = 2 * np.pi / w
+        res = simulate(model, 45 * period, period / 100, waves=regular_wave(1.0, w, mu),
+                       ramp_time=5 * period)
+        t = res.time.values
+        tail = t > 33 * period
+        for j in significant(ref):
+            c = harmonic_fit(t[tail], res[f"motion.{DOFS[j]}"].values[tail], w)
+            assert abs(c - ref[j]) < 0.03 * abs(ref[j]), (mu, w, DOFS[j], c, ref[j])
+
+
+def test_fmu_matches_capytaine_rao(ds, model, tmp_path):
+    """The FMU built from the imported model (FMI 2, Co-Simulation, FMPy) reproduces
+    Capytaine's RAO in the beam-sea roll-resonance case within 3 % (the budget of the
+    Python-simulator test; the FMU runs the same SDIRK2 scheme at solver.max_step 0.05 s)."""
+    build_fmu = pytest.importorskip("build_fmu").build_fmu
+    fmpy = pytest.importorskip("fmpy")
+    mu, w = CASES[1]
+    path = build_fmu(model, tmp_path / "barge.fmu", 2)
+    period = 2 * np.pi / w
+    names = [f"motion.{d}" for d in DOFS]
+    res = fmpy.simulate_fmu(str(path), stop_time=45 * period, output_interval=period / 50,
+                            start_values={"wave.amplitude": 1.0, "wave.omega": w,
+                                          "wave.heading": mu}, output=names)
+    ref = capytaine_rao(ds, mu)[list(OMEGA).index(w)]
+    t = res["time"]
+    tail = t > 33 * period
+    for j in significant(ref):
+        c = harmonic_fit(t[tail], res[names[j]][tail], w)
+        assert abs(c - ref[j]) < 0.03 * abs(ref[j]), (DOFS[j], c, ref[j])
+
+
+# ---- irregular frequencies, A_inf, fit report -----------------------------------------------
+
+@pytest.fixture(scope="module")
+def ds_nolid():
+    """The same barge without a lid, 0.3..3.0 rad/s every 0.3, head seas only (~1 s)."""
+    return barge_dataset(omega=np.round(np.arange(0.3, 3.01, 0.3), 6), mu=(180.0,), lid=False)
+
+
+def test_irregular_frequency_detected_and_truncated(ds_nolid, ds):
+    """Without a lid, heave damping turns negative (-100 % of its peak) at the box's first
+    irregular frequency (2.46 rad/s; the grid point 2.4): it is found, and the default
+    truncation drops everything above 0.9 x 2.4 = 2.16 rad/s. The lid dataset has none.
+    Below the contaminated band the lid-less import agrees with the lid import: heave
+    added mass within 2 % at w <= 1.5 (the lid changes the solution only near the
+    irregular frequency; 2 % covers the lid's small effect on a 68-panel mesh)."""
+    db_n, rep = load_hydro_with_report(ds_nolid)
+    assert 2.4 in np.round(rep.removed_omega, 6)
+    assert db_n.omega[-1] < 0.9 * 2.4 and np.all(np.round(db_n.omega, 6) <= 2.1)
+    _db, rep_lid = load_hydro_with_report(ds)
+    assert rep_lid.removed_omega == ()
+    db_keep, rep_keep = load_hydro_with_report(ds_nolid, irregular="keep")
+    assert rep_keep.removed_omega == () and len(db_keep.omega) == 10
+    lid = load_hydro(ds, tail=False)
+    for w in (0.6, 0.9, 1.2, 1.5):
+        a_n = db_n.added_mass[0][list(np.round(db_n.omega_e, 6)).index(w), 2, 2]
+        a_l = lid.added_mass[0][list(np.round(lid.omega_e, 6)).index(w), 2, 2]
+        assert abs(a_n - a_l) < 0.02 * abs(a_l), w
+
+
+def test_added_mass_inf_estimates(ds):
+    """Without Capytaine's omega = inf row, A_inf is estimated from the tail A = A_inf +
+    c/w^2 over the last three frequencies (1.95..2.25 rad/s). For heave that is poor on
+    this range (A33 is still at its dip, far from the asymptote): recorded in the report,
+    and the estimate is below the true value. Roll (nearly constant) is within 5 %."""
+    fin = ds.sel(omega=ds.omega[np.isfinite(ds.omega)])
+    db_est, rep = load_hydro_with_report(fin)
+    db_true = load_hydro(ds)
+    assert rep.added_mass_inf.startswith("estimated from the tail")
+    est, true = np.diag(db_est.added_mass_inf[0]), np.diag(db_true.added_mass_inf[0])
+    assert abs(est[3] - true[3]) < 0.05 * true[3]
+    assert est[2] < true[2]
+
+
+def test_fit_error_is_reported_per_pair(model):
+    """build_model records the fit of every significant pair (order, normalised error,
+    passivity); the diagonal fits are passive (min Re K >= 0 on the dense grid, to 1e-9 of
+    max |K|) and every pole is stable."""
+    pairs = model.info["radiation"]["pairs"]
+    assert {(p["i"], p["j"]) for p in pairs} >= {(k, k) for k in range(6)} | {(1, 3), (3, 1)}
+    for p in pairs:
+        assert p["max_pole_real"] < 0.0
+        assert np.isfinite(p["error"]) and p["order"] >= 2
+        if p["i"] == p["j"]:
+            assert p["min_real_normalised"] >= -1e-9
+
+
+# ---- bad or incomplete files -----------------------------------------------------------------
+
+def test_missing_dof_single_frequency_nan_and_unknown_convention(ds):
+    with pytest.raises(SeakeepError, match="Roll"):
+        load_hydro(ds.sel(radiating_dof=["Surge", "Sway", "Heave", "Pitch", "Yaw"]))
+    with pytest.raises(SeakeepError, match="1 frequency"):
+        load_hydro(ds.isel(omega=[0]))
+    bad = ds.copy(deep=True)
+    bad["added_mass"][3, 2, 2] = np.nan
+    with pytest.raises(SeakeepError, match=r"added mass: contains NaN.*0\.75"):
+        load_hydro(bad)
+    with pytest.raises(SeakeepError, match="bow"):
+        load_hydro(ds, bow="+y")
+    with pytest.raises(SeakeepError, match="time convention"):
+        load_hydro(ds, time="exp(iwt)")
+    with pytest.raises(SeakeepError, match="excitation"):
+        load_hydro(ds.drop_vars(["excitation_force", "diffraction_force"]))
+    with pytest.raises(SeakeepError, match="inertia_matrix"):
+        load_hydro(ds.drop_vars(["inertia_matrix"]))
+    real_only = ds.copy()
+    real_only["excitation_force"] = np.real(ds["excitation_force"])
+    with pytest.raises(SeakeepError, match="real-valued"):
+        load_hydro(real_only)
+
+
+def test_bad_files(tmp_path, ds):
+    with pytest.raises(SeakeepError, match="unknown type"):
+        load_hydro(tmp_path / "x.csv")
+    with pytest.raises(SeakeepError, match="not found"):
+        load_hydro(tmp_path / "missing.nc")
+    (tmp_path / "junk.nc").write_text("not netcdf")
+    with pytest.raises(SeakeepError, match="cannot be read"):
+        load_hydro(tmp_path / "junk.nc")
+    from capytaine.io.wamit import export_to_wamit
+
+    export_to_wamit(ds, str(tmp_path / "b"), exports=("1", "3", "hst"))
+    with pytest.raises(SeakeepError, match="no mass data"):
+        load_hydro(tmp_path / "b.1")
+    (tmp_path / "b.toml").write_text("[mass]\nmass = 3.28e5\ncog = [0, 0, -0.5]\n")
+    with pytest.raises(SeakeepError, match="gyradius"):
+        load_hydro(tmp_path / "b.1")
+    (tmp_path / "b.toml").write_text("[mass]\nmass = 3.28e5\ncog = [0, 0, -0.5]\n"
+                                     "gyradius = [2.5, 5.8, 6.2]\n")
+    lines = (tmp_path / "b.1").read_text().splitlines()
+    (tmp_path / "b.1").write_text("\n".join(ln for ln in lines if ln.split()[1:3] != ["4", "4"]))
+    with pytest.raises(SeakeepError, match="roll"):
+        load_hydro(tmp_path / "b.1")
+    (tmp_path / "b.1").write_text("\n".join(lines[:3] + ["0.5 1 x 0.1 0.2"]))
+    with pytest.raises(SeakeepError, match="line 4: not numeric"):
+        load_hydro(tmp_path / "b.1")

@@ -4,8 +4,9 @@ The readers (capytaine.py, wamit.py) convert units, axes, time and heading conve
 (conventions.py) and hand SI body-axes arrays about the origin to `assemble_database`, which
   * checks them (finite, >= 3 distinct positive frequencies, shapes) with errors naming
     the quantity;
-  * removes irregular frequencies (from the radiation AND the excitation grids: the
-    diffraction problem has the same spurious resonances) and finds/extrapolates A_inf
+  * removes irregular frequencies, by default with everything above 0.9 x the first
+    (from the radiation AND the excitation grids: the diffraction problem has the same
+    spurious resonances) and finds/extrapolates A_inf
     (radiation_prep.py);
   * builds the heading grid: headings wrapped to (-180, 180], sorted; a table that covers
     only one side (all mu in [-180, 0] or in [0, 180]) is stored on the [0, 180] side,
@@ -96,7 +97,7 @@ def assemble_database(
     added_mass_inf: np.ndarray | None = None,
     source: str = "",
     symmetric: bool = True,
-    irregular: str = "remove",
+    irregular: str = "truncate",
     spike_tol: float = radiation_prep.SPIKE_TOL,
     tail: bool = True,
 ) -> tuple[HydroDatabase, ImportReport]:
@@ -105,15 +106,16 @@ def assemble_database(
     omega (W,) rad/s; added_mass, damping (W, 6, 6); heading_deg (H,) mu; excitation
     (W, H, 6) complex per unit wave amplitude (e^{+iwt}, lead over the wave at the origin);
     mass_matrix, restoring (6, 6); added_mass_inf (6, 6) or None (tail estimate); all SI,
-    body axes, about the origin. irregular: "remove" or "keep".
+    body axes, about the origin. irregular: "truncate" (drop the irregular frequencies and
+    everything above 0.9 times the first), "remove" (only the detected ones) or "keep".
     """
     w = np.asarray(omega, dtype=float)
     am = np.asarray(added_mass, dtype=float)
     bd = np.asarray(damping, dtype=float)
     exc = np.asarray(excitation, dtype=complex)
     mu = np.asarray(heading_deg, dtype=float)
-    if irregular not in ("remove", "keep"):
-        raise SeakeepError(f"irregular '{irregular}': use 'remove' or 'keep'")
+    if irregular not in ("truncate", "remove", "keep"):
+        raise SeakeepError(f"irregular '{irregular}': use 'truncate', 'remove' or 'keep'")
     if w.ndim != 1 or len(w) == 0:
         raise SeakeepError("radiation data: no frequencies")
     _finite("frequencies (omega)", w)
@@ -146,8 +148,12 @@ def assemble_database(
                            f"{', '.join(bad)})")
 
     removed: list[int] = []
-    if irregular == "remove" and len(w) >= 5:
-        removed = radiation_prep.find_irregular(w, am, bd, spike_tol)
+    if irregular != "keep" and len(w) >= 5:
+        removed = radiation_prep.find_irregular(w, am, bd, spike_tol,
+                                                truncate=irregular == "truncate")
+        if len(w) - len(removed) < 3:
+            raise SeakeepError("radiation data: fewer than 3 frequencies left below the first "
+                               f"irregular frequency ({w[removed[0]]:.4g} rad/s)")
     keep = np.setdiff1d(np.arange(len(w)), removed)
     w_r, am_r, bd_r = w[keep], am[keep], bd[keep]
     if added_mass_inf is None:

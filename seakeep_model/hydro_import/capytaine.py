@@ -156,7 +156,7 @@ def read_capytaine(
     mass_matrix: np.ndarray | None = None,
     restoring: np.ndarray | None = None,
     symmetric: bool = True,
-    irregular: str = "remove",
+    irregular: str = "truncate",
     tail: bool = True,
     time: str = "exp(-iwt)",
 ) -> tuple[HydroDatabase, ImportReport]:
@@ -166,7 +166,8 @@ def read_capytaine(
     mass_matrix, restoring: (6, 6) SI in BODY axes about the origin, replacing (or standing
     in for missing) inertia_matrix / hydrostatic_stiffness of the dataset.
     symmetric: the hull is port-starboard symmetric (headings of one side are mirrored).
-    irregular: "remove" (detect and drop irregular-frequency spikes) or "keep".
+    irregular: "truncate" (drop irregular-frequency spikes and all above 0.9 x the first),
+    "remove" (the spikes only) or "keep".
     tail: extrapolate the radiation coefficients beyond the last frequency for the fit.
     time: the dataset's time convention; Capytaine's is "exp(-iwt)" (override only for data
     produced elsewhere and stored in Capytaine's layout).

@@ -217,7 +217,7 @@ def read_wamit(
     bow: str | None = None,
     name: str | None = None,
     symmetric: bool = True,
-    irregular: str = "remove",
+    irregular: str = "truncate",
     tail: bool = True,
 ) -> tuple[HydroDatabase, ImportReport]:
     """(HydroDatabase, ImportReport) from <stem>.1, .3, .hst and the mass TOML (see module).
