@@ -315,3 +315,40 @@ def test_hull_girder_bending_in_calm_water(wigley):
     mid = int(np.argmin(np.abs(x)))
     assert moment[0, mid] == pytest.approx(scale / 32.0, rel=0.01)
     assert abs(moment[0, -1]) < 0.01 * scale / 32.0
+
+
+def test_switched_model_selects_linear_or_nonlinear(wigley):
+    """combine_with_linear: with model.nonlinear = 0 the switched model's derivatives and
+    outputs are the linear model's (nonlinear states frozen), with 1 the nonlinear model's
+    (linear states frozen); bit-identical, as the same CasADi expressions are evaluated."""
+    from seakeep_model.motion.nonlinear.combine import combine_with_linear
+    from seakeep_model.strip import hydro_database
+    from seakeep_model.symbolic import build_model
+
+    hull, nl = wigley
+    lin = build_model(hydro_database(hull))
+    sw = combine_with_linear(lin, nl.model)
+    rng = np.random.default_rng(5)
+    x = rng.normal(size=sw.nx) * 0.01
+    u = sw.defaults("inputs")
+    u[sw.index("inputs", "wave.amplitude")] = 1.0
+    u[sw.index("inputs", "wave.omega")] = 0.7
+    u[sw.index("inputs", "excitation.force.z")] = 1e5
+    p = sw.defaults("parameters")
+    nxl = lin.nx
+
+    def sub(model, vec, group):
+        return np.array([vec[sw.index(group, v.name)] for v in getattr(model, group)])
+
+    for flag, model, xs in ((0.0, lin, x[:nxl]), (1.0, nl.model, x[nxl:])):
+        p[sw.index("parameters", "model.nonlinear")] = flag
+        f = np.asarray(sw.ode(x, u, p)).ravel()
+        want = np.asarray(model.ode(xs, sub(model, u, "inputs"),
+                                    sub(model, p, "parameters"))).ravel()
+        got, frozen = (f[:nxl], f[nxl:]) if flag == 0 else (f[nxl:], f[:nxl])
+        assert np.array_equal(got, want) and not np.any(frozen)
+        y = np.asarray(sw.out(x, u, p)).ravel()
+        y_want = np.asarray(model.out(xs, sub(model, u, "inputs"),
+                                      sub(model, p, "parameters"))).ravel()
+        for k, v in enumerate(model.outputs):
+            assert y[sw.index("outputs", v.name)] == y_want[k]

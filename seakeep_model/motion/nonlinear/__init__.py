@@ -7,9 +7,11 @@
 
 Modules: tables (section functions of the local immersion), model (the CasADi equations),
 events (slamming / emergence / green-water counts and peaks from a simulation), analysis
-(equilibrium, steady amplitudes).
+(equilibrium, steady amplitudes, the linear heave-pitch reference, hull-girder loads),
+combine (one SymbolicModel with the linear model, switched by model.nonlinear).
 """
 
+from seakeep_model.motion.nonlinear.combine import combine_with_linear
 from seakeep_model.motion.nonlinear.model import (
     NonlinearModel,
     NonlinearOptions,
@@ -19,4 +21,4 @@ from seakeep_model.motion.nonlinear.model import (
 from seakeep_model.motion.nonlinear.tables import ImmersionTables, build_tables
 
 __all__ = ["ImmersionTables", "NonlinearModel", "NonlinearOptions", "build_nonlinear",
-           "build_nonlinear_model", "build_tables"]
+           "build_nonlinear_model", "build_tables", "combine_with_linear"]
