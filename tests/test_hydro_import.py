@@ -325,3 +325,20 @@ def test_bad_files(tmp_path, ds):
     (tmp_path / "b.1").write_text("\n".join(lines[:3] + ["0.5 1 x 0.1 0.2"]))
     with pytest.raises(SeakeepError, match="line 4: not numeric"):
         load_hydro(tmp_path / "b.1")
+
+
+def test_bow_at_minus_x_is_the_half_turn_about_the_vertical(ds, db):
+    """The same box data read with bow = "-x" (Capytaine x aft, y starboard) describe the
+    ship turned 180 deg about the vertical: beta = -90, -135 deg become mu = 90, 45 deg
+    (mu = 180 + beta), and surge, sway, roll, pitch change sign (heave, yaw do not). The box
+    is symmetric fore-aft and port-starboard, so RAO_-x(mu) = D RAO_+x(180 - mu) with
+    D = diag(-1, 1, 1, 1, -1, -1) (the half turn composed with the port-starboard mirror);
+    1e-9: exact algebra."""
+    db_m = load_hydro(ds, bow="-x")
+    assert db_m.heading_deg.tolist() == [45.0, 90.0]
+    d = np.array([-1.0, 1.0, 1.0, 1.0, -1.0, -1.0])
+    for mu in (45.0, 90.0):
+        x_m, _ = database_rao(db_m, db.omega, mu, 0.0)
+        x_p, _ = database_rao(db, db.omega, 180.0 - mu, 0.0)
+        scale = np.max(np.abs(x_p), axis=0)
+        assert np.all(np.abs(x_m - d * x_p) <= 1e-9 * scale + 1e-12)  # + zeros by symmetry
