@@ -88,10 +88,20 @@ event.bow_emergence = 1 while the forefoot keel is out of the water, event.slamm
 the keel is within model.slamming.band of re-entry (0 <= keel immersion < band) entering
 faster than model.slamming.threshold (default Ochi's 0.093 sqrt(g L): 12 ft/s at 520 ft),
 event.green_water = 1 while the relative bow motion h_bow exceeds the bow freeboard.
-The runtime (or `events.count_events`) counts rising edges and peaks. Per station,
-section.<i>.load is the hydrodynamic loading per unit length along body z (N/m, + down:
-buoyancy + Froude-Krylov + apparent mass + damping, Chu's (36a-c)); add the inertia
-m_s(x)(g cos(theta) - a_z'(x)) of your mass distribution for bending.
+The runtime (or `events.count_events`) counts rising edges and peaks. Per station i,
+section.sNN.load (NN = 00, 01, ...) is the hydrodynamic loading per unit length along body z
+(N/m, + down: buoyancy + Froude-Krylov + apparent mass, its convective U d/dx(m'w) part by
+finite differences over the stations, + damping; Chu's (36a-c)); `analysis.hull_girder_loads`
+adds the inertia m_s(x)(g cos(theta) - a_z'(x)) of a mass distribution and integrates shear
+and bending moment. Green water on deck is not modelled as a load (above the deck edge the
+section is fully submerged: buoyancy constant, width 0, added mass held at its deck value).
+The wave orbital velocity in w uses the Smith factor of the section frozen at its deck-edge
+value once the deck is under water.
+
+Limitations: one regular deep-water wave (no irregular sea: the runtime would have to pass
+the components); no surge, sway, yaw; roll is not wave-excited (parametric only); the wave
+kinematics above the calm level are extrapolated (e^{-kD}, D < 0 in a crest; no stretching);
+input rates (a changing wave.omega) are not differentiated.
 
 Tables are cubic B-splines (casadi.interpolant "bspline"): the area, first moment, width and
 added mass are C1 or C2 in h, so Newton's Jacobian is continuous except where the section
