@@ -7,6 +7,9 @@ Runs on a local Dask cluster by default (--workers N processes), on an existing 
 (--scheduler tcp://host:port) or in this process (--scheduler serial): same numbers.
 --scatter and --criteria take a file path or a built-in name (north_atlantic_illustrative;
 nordforsk_1987_merchant, naval_general). Progress lines go to stderr.
+--time-domain builds the hull's FMU (with the criteria's points) and simulates it at every
+speed/heading at the limiting Hs of one Tp (operability.timedomain): a check of the linear
+frequency-domain result, reported as time/frequency-domain ratios ("time_domain" in JSON).
 
 JSON contract (--json), arrays nested [speed][heading] or [speed][heading][tp]:
     {"hull", "length" (m),
@@ -57,6 +60,16 @@ def register(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--plot", metavar="DIR", default=None,
                         help="write polar plots of operability and limiting Hs into DIR")
     parser.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
+    td = parser.add_argument_group("time-domain check (builds and simulates the FMU)")
+    td.add_argument("--time-domain", action="store_true",
+                    help="simulate the FMU at every speed/heading at the limiting Hs of one Tp "
+                         "and report time-domain / frequency-domain ratios")
+    td.add_argument("--td-tp", type=float, default=None, metavar="S",
+                    help="Tp of the check (default: the scatter's most probable Tp)")
+    td.add_argument("--td-duration", type=float, default=1800.0, metavar="S",
+                    help="simulated time per sea state after a 100 s transient (default 1800)")
+    td.add_argument("--fmu-dir", default=None, metavar="DIR",
+                    help="where to write the FMU built for the check (default: a temp dir)")
 
 
 def parse_list(text: str, name: str) -> list[float]:
@@ -78,6 +91,8 @@ def parse_list(text: str, name: str) -> list[float]:
 
 
 def run(args: argparse.Namespace) -> int:
+    import numpy as np
+
     from seakeep_model.cli.output import dumps_json
     from seakeep_model.errors import SeakeepError
     from seakeep_model.operability import load_criteria, load_scatter, run_operability
@@ -98,13 +113,19 @@ def run(args: argparse.Namespace) -> int:
     res = run_operability(args.hull, scatter, criteria, speeds=speeds, headings_deg=headings,
                           method=args.method, scheduler=args.scheduler, workers=args.workers,
                           progress=progress)
+    check = time_domain(args, res, progress) if args.time_domain else None
     if args.plot:
         from seakeep_model.operability.plots import write_plots
 
         for p in write_plots(res, args.plot):
             print(f"wrote {p}", file=sys.stderr)
     if args.json:
-        print(dumps_json(res.to_json()))
+        data = res.to_json()
+        if check is not None:
+            data["time_domain"] = {**check, "criteria": list(res.criterion_names),
+                                   "shapes": {"hs": "[speed][heading]",
+                                              "fd": "[speed][heading][criterion]"}}
+        print(dumps_json(data))
         return 0
     print(f"{res.hull}: operability (%) under {criteria.name}")
     gamma = f", gamma {scatter.gamma:g}" if scatter.spectrum == "jonswap" else ""
@@ -126,4 +147,37 @@ def run(args: argparse.Namespace) -> int:
                                                   zip(res.headings, gov, strict=True)))
     info = res.info
     print(f"({info['scheduler']}, {info['workers']} worker(s), {info['total_s']:.1f} s)")
+    if check is not None:
+        print(f"time-domain check (FMU, {check['duration_s']:g} s per sea state, Tp = "
+              f"{check['tp']:g} s, Hs = the limiting Hs): ratio time / frequency domain")
+        print(f"{'U m/s':>7} {'mu':>5} {'Hs m':>6}  " + "  ".join(
+            f"{n[:12]:>12}" for n in res.criterion_names))
+        for i, u in enumerate(res.speeds):
+            for j, h in enumerate(res.headings):
+                cells = ["-" if not np.isfinite(r) else f"{r:.4g}" for r in check["ratio"][i, j]]
+                print(f"{u:7.3g} {h:5.0f} {check['hs'][i, j]:6.2f}  " +
+                      "  ".join(f"{c:>12}" for c in cells))
+        for where, err in check["errors"].items():
+            print(f"  FMU failed at {where}: {err}")
     return 0
+
+
+def time_domain(args, res, progress) -> dict:
+    """Build the FMU with the criteria's points and run the time-domain check."""
+    import dataclasses
+    import tempfile
+    from pathlib import Path
+
+    from build_fmu.hull import build_from_hull
+    from seakeep_model.hull import load_hull
+    from seakeep_model.operability.timedomain import fmu_points, time_domain_check
+
+    hull = load_hull(args.hull)
+    hull = dataclasses.replace(hull, points={**hull.points, **fmu_points(res.resolved)})
+    folder = Path(args.fmu_dir or tempfile.mkdtemp(prefix="seakeep_operability_"))
+    folder.mkdir(parents=True, exist_ok=True)
+    say = None if args.quiet else (lambda msg: print(f"build: {msg}", file=sys.stderr))
+    fmu = build_from_hull(hull, folder / "operability_check.fmu", progress=say)
+    return time_domain_check(res, str(fmu), tp=args.td_tp, duration=args.td_duration,
+                             scheduler=args.scheduler, workers=args.workers,
+                             progress=progress)
