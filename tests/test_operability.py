@@ -431,3 +431,17 @@ def test_cli_bad_criteria_exit_2(tmp_path, capsys):
     err = capsys.readouterr().err
     assert rc == 2
     assert "key 'limit'" in err and "bad.toml" in err and "Traceback" not in err
+
+
+def test_cli_missing_point_and_point_option(capsys):
+    """The shipped NORDFORSK set needs a 'bridge' point: a hull without one is a clear
+    error; --point supplies it."""
+    args = ["operability", "box", "--scatter", "north_atlantic_illustrative", "--criteria",
+            "nordforsk_1987_merchant", "--scheduler", "serial", "--speeds", "0",
+            "--headings", "90,180", "--quiet", "--json"]
+    assert main(args) == 2
+    assert "point 'bridge' is not in the hull's [points]" in capsys.readouterr().err
+    assert main([*args, "--point", "bridge=10,0,-8"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    bridge = [c for c in data["criteria"]["items"] if c["name"] == "vertical acceleration bridge"]
+    assert bridge[0]["point"] == [10.0, 0.0, -8.0]

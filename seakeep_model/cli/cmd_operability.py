@@ -49,6 +49,9 @@ def register(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--knots", action="store_true", help="--speeds are in knots")
     parser.add_argument("--headings", default="0:180:13", metavar="LIST",
                         help="headings mu, deg: comma list or MIN:MAX:N (default 0:180:13)")
+    parser.add_argument("--point", action="append", default=[], metavar="NAME=X,Y,Z",
+                        help="add or override a named point of the hull (body axes, m), e.g. "
+                             "--point bridge=30,0,-12 (repeatable)")
     parser.add_argument("--method", choices=("stf", "osm"), default="stf",
                         help="strip method (default stf)")
     parser.add_argument("--scheduler", default="local", metavar="ADDR",
@@ -90,6 +93,25 @@ def parse_list(text: str, name: str) -> list[float]:
         raise SeakeepError(f"{name} '{text}': expected a comma list or MIN:MAX:N") from None
 
 
+def parse_points(items: list[str]) -> dict:
+    """['name=x,y,z', ...] -> {name: (3,) array}."""
+    import numpy as np
+
+    from seakeep_model.errors import SeakeepError
+
+    out = {}
+    for item in items:
+        name, _, coords = item.partition("=")
+        try:
+            xyz = [float(v) for v in coords.split(",")]
+            if not name.strip() or len(xyz) != 3 or not all(np.isfinite(xyz)):
+                raise ValueError
+        except ValueError:
+            raise SeakeepError(f"--point '{item}': expected NAME=X,Y,Z (m, body axes)") from None
+        out[name.strip()] = np.array(xyz)
+    return out
+
+
 def run(args: argparse.Namespace) -> int:
     import numpy as np
 
@@ -101,6 +123,13 @@ def run(args: argparse.Namespace) -> int:
 
     if args.workers is not None and args.workers < 1:
         raise SeakeepError(f"--workers {args.workers}: need at least 1")
+    import dataclasses
+
+    from seakeep_model.hull import load_hull
+
+    hull = load_hull(args.hull)
+    if args.point:
+        hull = dataclasses.replace(hull, points={**hull.points, **parse_points(args.point)})
     scatter = load_scatter(args.scatter)
     criteria = load_criteria(args.criteria)
     speeds = None
@@ -110,10 +139,10 @@ def run(args: argparse.Namespace) -> int:
             speeds = [u * KNOT for u in speeds]
     headings = parse_list(args.headings, "--headings")
     progress = None if args.quiet else stderr_progress()
-    res = run_operability(args.hull, scatter, criteria, speeds=speeds, headings_deg=headings,
+    res = run_operability(hull, scatter, criteria, speeds=speeds, headings_deg=headings,
                           method=args.method, scheduler=args.scheduler, workers=args.workers,
                           progress=progress)
-    check = time_domain(args, res, progress) if args.time_domain else None
+    check = time_domain(args, hull, res, progress) if args.time_domain else None
     if args.plot:
         from seakeep_model.operability.plots import write_plots
 
@@ -162,17 +191,15 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def time_domain(args, res, progress) -> dict:
+def time_domain(args, hull, res, progress) -> dict:
     """Build the FMU with the criteria's points and run the time-domain check."""
     import dataclasses
     import tempfile
     from pathlib import Path
 
     from build_fmu.hull import build_from_hull
-    from seakeep_model.hull import load_hull
     from seakeep_model.operability.timedomain import fmu_points, time_domain_check
 
-    hull = load_hull(args.hull)
     hull = dataclasses.replace(hull, points={**hull.points, **fmu_points(res.resolved)})
     folder = Path(args.fmu_dir or tempfile.mkdtemp(prefix="seakeep_operability_"))
     folder.mkdir(parents=True, exist_ok=True)

@@ -9,11 +9,16 @@
 Frequency domain only: linear strip-theory RAOs (computed once per speed and heading), the
 response spectra of each sea state, closed-form limiting Hs per Tp, heading and speed
 (responses scale with Hs), operability = occurrence-weighted share of sea states within every
-criterion. Time-domain (FMU) cells are not implemented.
+criterion. Roll damping: the linear part of the hull's viscous roll damping only (the
+quadratic part would break the linear scaling in Hs; its equivalent linearisation per sea
+state is NOT done). Time domain: `timedomain.time_domain_check` simulates the ship's FMU at
+the limiting Hs of one Tp per speed/heading as a check of the linear result (not a
+time-domain operability over the whole scatter diagram).
 
 Modules: criteria (criteria files, validation, resolution on a hull), msi (O'Hanlon &
 McCauley / Lloyd), scatter (scatter diagrams), cell (one speed x heading), sweep (serial and
-Dask execution, assembly), result (OperabilityResult, JSON), plots (polar plots).
+Dask execution, assembly), result (OperabilityResult, JSON), plots (polar plots),
+timedomain (FMU check).
 Shipped data (data/): nordforsk_1987_merchant, naval_general (criteria),
 scatter_north_atlantic_illustrative (scatter diagram).
 """
