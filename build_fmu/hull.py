@@ -8,7 +8,7 @@ from pathlib import Path
 
 from build_fmu.build import build_fmu
 
-MODELS = ("linear", "nonlinear")
+MODELS = ("linear", "nonlinear", "combined")
 
 
 def model_from_hull(hull, progress: Callable[[str], None] | None = None,
@@ -19,7 +19,8 @@ def model_from_hull(hull, progress: Callable[[str], None] | None = None,
     model with ModelOptions.from_hull (the hull's named points, fins and rudder); regular and
     irregular seas. kind "nonlinear": the large-amplitude heave-pitch-roll model of
     seakeep_model.motion.nonlinear (one regular wave; its generated C is large, the build
-    takes minutes).
+    takes minutes). kind "combined": both in one FMU, switched by the Boolean parameter
+    model.nonlinear (seakeep_model.motion.nonlinear.combine_with_linear; default linear).
     """
     from seakeep_model.errors import SeakeepError
     from seakeep_model.hull import load_hull
@@ -30,18 +31,26 @@ def model_from_hull(hull, progress: Callable[[str], None] | None = None,
     if isinstance(hull, str | Path):
         say(f"loading hull {hull}")
         hull = load_hull(str(hull))
-    if kind == "nonlinear":
+    nonlinear = None
+    if kind in ("nonlinear", "combined"):
         from seakeep_model.motion.nonlinear import build_nonlinear_model
 
         say(f"nonlinear heave-pitch-roll model of {hull.name} (immersion tables, CasADi)")
-        return build_nonlinear_model(hull)
+        nonlinear = build_nonlinear_model(hull)
+        if kind == "nonlinear":
+            return nonlinear
     from seakeep_model.strip.build import hydro_database
     from seakeep_model.symbolic import ModelOptions, build_model
 
     say(f"strip theory for {hull.name} (sections, radiation, excitation)")
     db = hydro_database(hull)
     say("fitting the radiation state space and building the CasADi model")
-    return build_model(db, ModelOptions.from_hull(hull))
+    linear = build_model(db, ModelOptions.from_hull(hull))
+    if nonlinear is None:
+        return linear
+    from seakeep_model.motion.nonlinear import combine_with_linear
+
+    return combine_with_linear(linear, nonlinear)
 
 
 def build_from_hull(hull, out_path, fmi_version: int = 2,

@@ -23,10 +23,12 @@ def register(parser: argparse.ArgumentParser) -> None:
                         help="FMI version (default 2, what the Open Simulation Platform reads)")
     parser.add_argument("--max-step", type=float, default=0.05, metavar="S",
                         help="default of the parameter solver.max_step, s (default 0.05)")
-    parser.add_argument("--model", choices=("linear", "nonlinear"), default="linear",
+    parser.add_argument("--model", choices=("linear", "nonlinear", "combined"),
+                        default="linear",
                         help="linear: 6-DOF Cummins model, regular and irregular seas "
                              "(default); nonlinear: large-amplitude heave-pitch-roll in one "
-                             "regular wave (slow to compile)")
+                             "regular wave (slow to compile); combined: both, switched by "
+                             "the parameter model.nonlinear")
     parser.add_argument("-q", "--quiet", action="store_true", help="no progress lines")
 
 
