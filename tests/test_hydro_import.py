@@ -175,12 +175,14 @@ def test_time_domain_matches_capytaine_rao(ds, db, model):
     """Regular wave, zero speed, through the symbolic model's Python simulator (SDIRK2,
     100 steps per period, 45 periods, 5-period ramp, amplitude/phase by least squares over the
     last 12 periods): every non-zero dof within 3 % of Capytaine's own RAO (complex error,
-    amplitude AND phase). Budget: the radiation fit changes the steady RAO by at most 2.5 %
-    at these points (asserted first, from the fitted kernel in the frequency domain; the
-    worst is heave at 1.35 rad/s, 2.2 %), SDIRK2's phase error (w h)^2/12 ~ 3e-4 and the
-    harmonic fit of the decayed transient (< 0.3 %) take the rest. Heave/pitch fits of this
-    coarse data are 5-15 % (weighted L2) and reach 4-7 % RAO error near heave resonance
-    at 1.5-1.8 rad/s, so these cases avoid it (a limitation of motion.radiation's fit)."""
+    amplitude AND phase). Budget, measured per dof (the two parts hit different dofs):
+    the radiation fit changes the steady RAO by at most 2.5 % at these points (asserted
+    first, from the fitted kernel in the frequency domain; worst: heave at 1.35 rad/s, 2.2 %,
+    roll there 0.1 %); SDIRK2 at 100 steps per period is amplified by the lightly damped roll
+    resonance (1.40 rad/s) to 1.5-2.0 % on roll and sway at 1.35 rad/s (0.5 % at 200 steps,
+    0.4 % with Radau), < 0.03 % elsewhere. Heave/pitch fits of this coarse data are 5-15 %
+    (weighted L2) and reach 4-7 % RAO error near heave resonance (1.5-1.8 rad/s), so the
+    cases avoid it: a limitation of motion.radiation's fit, not of the import."""
     from seakeep_model.motion.timedomain import regular_wave, simulate
 
     for mu, w in CASES:
@@ -201,7 +203,8 @@ def test_time_domain_matches_capytaine_rao(ds, db, model):
 def test_fmu_matches_capytaine_rao(ds, model, tmp_path):
     """The FMU built from the imported model (FMI 2, Co-Simulation, FMPy) reproduces
     Capytaine's RAO in the beam-sea roll-resonance case within 3 % (the budget of the
-    Python-simulator test; the FMU runs the same SDIRK2 scheme at solver.max_step 0.05 s)."""
+    Python-simulator test; the FMU runs the same SDIRK2 scheme at solver.max_step 0.05 s,
+    93 steps per period here)."""
     build_fmu = pytest.importorskip("build_fmu").build_fmu
     fmpy = pytest.importorskip("fmpy")
     mu, w = CASES[1]
