@@ -345,3 +345,51 @@ def test_bow_at_minus_x_is_the_half_turn_about_the_vertical(ds, db):
         x_p, _ = database_rao(db, db.omega, 180.0 - mu, 0.0)
         scale = np.max(np.abs(x_p), axis=0)
         assert np.all(np.abs(x_m - d * x_p) <= 1e-9 * scale + 1e-12)  # + zeros by symmetry
+
+
+def test_wamit_nondimensionalisation_with_ulen(db, tmp_path):
+    """WAMIT files written by hand from the body-axes database with ULEN = 2.5 m and
+    frequencies in the first column (IPEROUT = 2): Abar = A / (rho L^k), Bbar = B / (rho w
+    L^k), k = 3 + number of rotational indices; Xbar = X / (rho g L^m), m = 2 + rotational;
+    Cbar = C / (rho g L^(2 + rotational)); WAMIT axes (y port, z up) by the dof signs,
+    BETA = -mu. Reading them back gives the database's numbers to the 9 digits written."""
+    ulen, rho, g = 2.5, 1025.0, 9.81
+    rot = np.array([0, 0, 0, 1, 1, 1])
+    lines1, lines3, linesh = [], [], []
+    a_inf = S[:, None] * db.added_mass_inf[0] * S[None, :]
+    for i in range(6):
+        for j in range(6):
+            k = 3 + rot[i] + rot[j]
+            lines1.append(f"0.0 {i + 1} {j + 1} {a_inf[i, j] / (rho * ulen**k):.9e}")
+            c = S[i] * db.restoring[i, j] * S[j] / (rho * g * ulen ** (2 + rot[i] + rot[j]))
+            linesh.append(f"{i + 1} {j + 1} {c:.9e}")
+    n = len(db.omega)  # the excitation grid = the data frequencies (no tail)
+    for kw, w in enumerate(db.omega_e[:n]):
+        a = S[:, None] * db.added_mass[0, kw] * S[None, :]
+        b = S[:, None] * db.damping[0, kw] * S[None, :]
+        for i in range(6):
+            for j in range(6):
+                k = 3 + rot[i] + rot[j]
+                lines1.append(f"{w:.9e} {i + 1} {j + 1} {a[i, j] / (rho * ulen**k):.9e} "
+                              f"{b[i, j] / (rho * w * ulen**k):.9e}")
+        for h, mu in enumerate(db.heading_deg):
+            x = S * db.excitation[0, h, kw]
+            for i in range(6):
+                xb = x[i] / (rho * g * ulen ** (2 + rot[i]))
+                lines3.append(f"{w:.9e} {-mu:.6f} {i + 1} {abs(xb):.9e} "
+                              f"{np.degrees(np.angle(xb)):.6f} {xb.real:.9e} {xb.imag:.9e}")
+    for ext, lines in ((".1", lines1), (".3", lines3), (".hst", linesh)):
+        (tmp_path / f"run{ext}").write_text("\n".join(lines) + "\n")
+    (tmp_path / "run.toml").write_text(
+        f"[wamit]\nlength_scale = {ulen}\nfirst_column = 'omega'\n"
+        f"[mass]\nmatrix = {db.mass_matrix.tolist()}\n")
+    db_w = load_hydro(tmp_path / "run.3", tail=False)
+    np.testing.assert_allclose(db_w.omega, db.omega, rtol=1e-8)
+    np.testing.assert_allclose(db_w.added_mass[0], db.added_mass[0, :n], rtol=1e-7,
+                               atol=1e-7 * np.max(np.abs(db.added_mass[0])))
+    np.testing.assert_allclose(db_w.damping[0], db.damping[0, :n], rtol=1e-7,
+                               atol=1e-7 * np.max(np.abs(db.damping[0])))
+    np.testing.assert_allclose(db_w.restoring, db.restoring, rtol=1e-7, atol=1e-3)
+    np.testing.assert_allclose(db_w.excitation, db.excitation, rtol=1e-7,
+                               atol=1e-7 * np.max(np.abs(db.excitation)))
+    assert db_w.heading_deg.tolist() == db.heading_deg.tolist()
