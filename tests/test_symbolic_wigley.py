@@ -48,14 +48,18 @@ def test_heave_pitch_match_strip_theory_at_zero_and_forward_speed(wigley):
         assert max(worst.values()) < 0.03, (speed, worst)
 
 
-def test_beam_sea_roll_within_the_fit_limit_of_the_strip_data(wigley):
+def test_beam_sea_roll_and_sway_match_strip_theory_at_the_roll_resonance(wigley):
     db, model = wigley
-    worst = _worst(model, db, 0.0, 90.0, (3,))
-    # 15 %: the strip-theory roll A44, B44 of this hull are not a causal (Kramers-Kronig)
-    # pair to within ~5 %, so no stable kernel fits them closely; near the lightly damped
-    # roll resonance (no viscous roll damping in wigley.toml) that becomes ~10 % (measured
-    # 9.4 %). A regression in the fit shows as a larger number.
-    assert worst[3] < 0.15, worst
+    worst = _worst(model, db, 0.0, 90.0, (1, 3))
+    # 2 %: the strip-theory A, B of this hull ARE a causal pair (Kramers-Kronig to 2e-4 once
+    # the damping above the table's 3.13 rad/s is included; without that tail a KK check
+    # is off by ~5 % in sway/yaw and ~1 % in roll, which is what was once taken for
+    # non-causal data). The lightly damped roll resonance (potential damping only, no
+    # [roll_damping] in wigley.toml, peak 20 k za) needs the kernel fit tolerance 0.005
+    # (ModelOptions.fit_tol): at 0.02 sway and roll were off by 9-13 %. Measured 0.6 % in
+    # both (part of it the linear interpolation of the reference between the database's
+    # frequencies).
+    assert max(worst.values()) < 0.02, worst
     info = model.info["radiation"]
     assert all(p["max_pole_real"] < 0 for p in info["pairs"])
 

@@ -46,9 +46,11 @@ G_n(iw) = -w^2 (A_n(w) - A_n,inf) + i w B_n(w) is fitted as S + D s + R(s), R st
 proper and stable (same machinery, no zero at s = 0, no passivity requirement), realised as
 a state space driven by the DISPLACEMENT (see seakeep_model.symbolic.model for why).
 
-Data that are not Kramers-Kronig consistent (A and B not a causal pair, e.g. strip-theory
-roll about a fixed point) cannot be fitted to small error by any stable kernel; the error
-reported per pair says how far off the fit is.
+Data that are not Kramers-Kronig consistent (A and B not a causal pair) cannot be fitted to
+small error by any stable kernel; the error reported per pair says how far off the fit is.
+Strip-theory coefficients (sums of 2-D potential-flow sections) are causal; a KK check on a
+table that stops while B is still significant (e.g. wall-sided sections in sway, B ~ w^-3)
+must include the damping above the table, or it shows a spurious inconsistency of several %.
 """
 
 from __future__ import annotations
