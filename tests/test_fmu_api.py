@@ -317,3 +317,29 @@ def test_fmi3_state_round_trip(built):
     assert first[-1, 1] == pytest.approx(4.0)   # value reference 0 is time
     fmu.terminate()
     fmu.freeInstance()
+
+
+@pytest.mark.skipif(shutil.which("gcc") is None or shutil.which("nm") is None,
+                    reason="needs gcc and nm")
+def test_fmi3_rebuilds_from_its_sources_and_build_description(built, tmp_path):
+    """sources/ plus sources/buildDescription.xml are enough to rebuild the FMI 3 binary:
+    compile exactly the listed files with the listed definitions, link, and find every FMI 3
+    function exported (and no runtime symbol leaking: -fvisibility=hidden)."""
+    import xml.etree.ElementTree as ET
+
+    src = Path(built[3][2]) / "sources"
+    bc = ET.parse(src / "buildDescription.xml").getroot().find("BuildConfiguration")
+    files = [e.get("name") for e in bc.iter("SourceFile")]
+    defines = [f"-D{e.get('name')}" for e in bc.iter("PreprocessorDefinition")]
+    lib = tmp_path / "rebuilt.so"
+    _compile(["gcc", "-std=c99", "-O0", "-w", "-shared", "-fPIC", "-fvisibility=hidden",
+              *defines, "-I", str(src), *[str(src / f) for f in files], "-o", str(lib),
+              "-lm"], tmp_path)
+    syms = subprocess.run(["nm", "-D", "--defined-only", str(lib)], capture_output=True,
+                          text=True).stdout
+    exported = {line.split()[-1] for line in syms.splitlines() if " T " in line}
+    header = (fmi_headers_dir() / "fmi3Functions.h").read_text()
+    wanted = {w.rstrip(";") for line in header.splitlines() if line.startswith("FMI3_Export")
+              for w in line.split()[2:3]}
+    assert len(wanted) > 60 and wanted <= exported
+    assert not any(s.startswith(("sk_", "skm_")) for s in exported)
