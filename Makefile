@@ -15,7 +15,7 @@ $(STAMP): pyproject.toml
 setup: $(STAMP)
 
 demo: $(STAMP)
-	$(BIN)/seakeep hull wigley
+	$(BIN)/seakeep demo
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
