@@ -6,9 +6,17 @@
 Dispatch: an xarray.Dataset or a `.nc` file -> Capytaine (capytaine.read_capytaine);
 a WAMIT `.1`, `.3`, `.hst` or the sidecar `.toml` of a WAMIT run -> wamit.read_wamit
 (the other files are found beside it by the same stem). Options are passed to the reader
-(bow, mass_matrix, restoring, symmetric, irregular, tail, name; WAMIT: length_scale,
-rho, g, first_column, mass_file). Conventions are converted explicitly (conventions.py);
-zero speed only.
+(bow, mass_matrix, restoring, symmetric, irregular, tail, name; Capytaine: time; WAMIT:
+length_scale, rho, g, first_column, mass_file). Conventions are converted explicitly, once
+(conventions.py); the data are cleaned for the radiation fit (radiation_prep.py:
+irregular-frequency detection and truncation, A_inf from the data or a 1/w^2 tail, a tail
+beyond the last frequency) and assembled (assemble.py). The ImportReport says what was done
+(also appended to HydroDatabase.source).
+
+Not done: forward speed (panel data at U > 0), multi-body and generalised modes, WAMIT's
+.frc mass file (a TOML sidecar instead), reading the water depth into the model (finite
+depth is reported in ImportReport.notes: pass ModelOptions(depth=...)), viscous roll damping
+(panel data have none: add it with dataclasses.replace(db, viscous_damping=...)).
 """
 
 from __future__ import annotations
