@@ -393,3 +393,15 @@ def test_wamit_nondimensionalisation_with_ulen(db, tmp_path):
     np.testing.assert_allclose(db_w.excitation, db.excitation, rtol=1e-7,
                                atol=1e-7 * np.max(np.abs(db.excitation)))
     assert db_w.heading_deg.tolist() == db.heading_deg.tolist()
+
+
+def test_period_as_frequency_dimension_and_extra_dimensions(ds, db):
+    """A dataset indexed by period (Capytaine's other frequency types) reads to the same
+    database; a second rho value is refused by name."""
+    by_period = ds.swap_dims({"omega": "period"})
+    db_p = load_hydro(by_period)
+    np.testing.assert_allclose(db_p.omega, db.omega, rtol=1e-12)
+    np.testing.assert_allclose(db_p.excitation, db.excitation, rtol=1e-12)
+    two_rho = xr.concat([ds, ds.assign_coords(rho=1000.0)], dim="rho")
+    with pytest.raises(SeakeepError, match="rho"):
+        load_hydro(two_rho)

@@ -202,6 +202,14 @@ def read_capytaine(
     fdim, omega = _omega(ds, g, depth)
     if "wave_direction" not in exc_da.dims:
         raise SeakeepError(f"Capytaine {label}: excitation force has no 'wave_direction'")
+    expected = {"added_mass": {fdim, "influenced_dof", "radiating_dof"},
+                "radiation_damping": {fdim, "influenced_dof", "radiating_dof"},
+                "excitation force": {fdim, "wave_direction", "influenced_dof"}}
+    for key, dims in expected.items():
+        have = set((exc_da if key == "excitation force" else ds[key]).dims)
+        if have != dims:
+            raise SeakeepError(f"Capytaine {label}: '{key}' has dimensions {sorted(have)}, "
+                               f"expected {sorted(dims)}; select single values of the others")
     ri = _dof_index(ds["radiating_dof"].values, "radiating_dof")
     ii = _dof_index(ds["influenced_dof"].values, "influenced_dof")
     am = np.asarray(ds["added_mass"].transpose(fdim, "influenced_dof", "radiating_dof").values,
