@@ -7,8 +7,10 @@ Default grids (when neither the call nor the hull file gives them), L = ship len
     omega (wave):  the hull's [frequencies], else 46 values sqrt(g/L) * [0.6 .. 6.0]
     heading_deg:   0, 15, ..., 360 (25 values; 360 repeats 0 so tables interpolate all round)
     speed:         the hull's [speeds], else Fn = 0, 0.1, 0.2, 0.3
-    omega_e (radiation table): 80 values sqrt(g/L) * [0.1 .. 10] (geometric), extended to
-                   cover the encounter frequencies of the excitation table.
+    omega_e (radiation table): 80 values sqrt(g/L) * [0.1 .. 10] (geometric), extended at
+                   the same ratio to cover the encounter frequencies of the excitation table
+                   (head seas at speed reach ~20 sqrt(g/L) on the default grids), so that the
+                   time-domain radiation fits see data wherever the excitation acts.
 """
 
 from __future__ import annotations
@@ -41,14 +43,26 @@ def default_grids(hull) -> dict[str, np.ndarray]:
     scale = math.sqrt(hull.g / hull.length)
     freqs = getattr(hull, "frequencies", None)
     speeds = getattr(hull, "speeds", None)
-    return {
+    grids = {
         "omega": np.asarray(freqs.omega, float) if freqs is not None
         else scale * np.linspace(0.6, 6.0, 46),
         "heading_deg": np.arange(0.0, 361.0, 15.0),
         "speed": np.asarray(speeds.values, float) if speeds is not None
         else np.array([0.0, 0.1, 0.2, 0.3]) * math.sqrt(hull.g * hull.length),
-        "omega_e": scale * np.geomspace(0.1, 10.0, 80),
     }
+    grids["omega_e"] = _cover_encounter(scale * np.geomspace(0.1, 10.0, 80), grids, hull)
+    return grids
+
+
+def _cover_encounter(omega_e: np.ndarray, grids: dict[str, np.ndarray], hull) -> np.ndarray:
+    """omega_e extended geometrically (same ratio) up to 1.02 x the largest encounter
+    frequency of the excitation grids omega, heading_deg, speed (rad/s)."""
+    _, hi = encounter_range(grids["omega"], grids["heading_deg"], grids["speed"], hull.g,
+                            getattr(hull, "depth", math.inf))
+    ratio = omega_e[-1] / omega_e[-2]
+    n_more = int(math.ceil(math.log(1.02 * hi / omega_e[-1]) / math.log(ratio))) \
+        if 1.02 * hi > omega_e[-1] else 0
+    return np.concatenate([omega_e, omega_e[-1] * ratio ** np.arange(1, n_more + 1)])
 
 
 def encounter_range(omega: np.ndarray, heading_deg: np.ndarray, speed: np.ndarray, g: float,
@@ -109,7 +123,8 @@ def hydro_database(hull, omega_e=None, omega=None, heading_deg=None, speed=None,
     """The HydroDatabase of `hull` by strip theory (method "stf": STF heave-pitch and
     Tasai N.S.M. sway-yaw-roll; "osm": ordinary strip method for both).
 
-    Radiation A0/A1/A2, B0/B1/B2 on omega_e (speed terms, including the folded
+    Radiation A0/A1/A2, B0/B1/B2 on omega_e (default: the default grid extended to cover
+    every encounter frequency of the excitation table; speed terms, including the folded
     speed-restoring terms -C/we^2, as coefficients of U and U^2), their we -> inf limits,
     the excitation table (speed, heading, omega, dof), hydrostatic restoring and the
     rigid-body mass matrix about the origin, the viscous roll damping (linear, in
@@ -120,7 +135,11 @@ def hydro_database(hull, omega_e=None, omega=None, heading_deg=None, speed=None,
     omega = d["omega"] if omega is None else _grid(omega, "omega", positive=True)
     heading = d["heading_deg"] if heading_deg is None else _grid(heading_deg, "heading_deg")
     speed = d["speed"] if speed is None else _grid(speed, "speed")
-    omega_e = d["omega_e"] if omega_e is None else _grid(omega_e, "omega_e", positive=True)
+    if omega_e is None:
+        omega_e = _cover_encounter(d["omega_e"],
+                                   {"omega": omega, "heading_deg": heading, "speed": speed}, hull)
+    else:
+        omega_e = _grid(omega_e, "omega_e", positive=True)
     if model is None:
         model = _table_model(hull, omega, heading, speed, omega_e, method, sections_method,
                              roll_damping)
