@@ -60,3 +60,27 @@ def build_from_hull(hull, out_path, fmi_version: int = 2,
     kind "linear" or "nonlinear" (see model_from_hull); kwargs go to build_fmu."""
     model = model_from_hull(hull, progress, kind)
     return build_fmu(model, out_path, fmi_version, progress=progress, **kwargs)
+
+
+def build_from_hydro(hull, hydro, out_path, fmi_version: int = 2,
+                     progress: Callable[[str], None] | None = None, **kwargs) -> Path:
+    """Build the .fmu from a panel code's database instead of strip theory.
+
+    hydro: a Capytaine dataset (netCDF) or a WAMIT output set (.1/.3/.hst + mass TOML); see
+    seakeep_model.hydro_import. The hull file still gives the named points, fins, rudder and
+    water depth. Zero speed only (panel-code data carry no forward-speed terms).
+    """
+    from seakeep_model.hull import load_hull
+    from seakeep_model.hydro_import import load_hydro_with_report
+    from seakeep_model.symbolic import ModelOptions, build_model
+
+    say = progress or (lambda _msg: None)
+    if isinstance(hull, str | Path):
+        say(f"loading hull {hull}")
+        hull = load_hull(str(hull))
+    say(f"importing the hydrodynamic database {hydro}")
+    db, report = load_hydro_with_report(hydro, name=hull.name)
+    say(f"imported: {report.text()}")
+    say("fitting the radiation state space and building the CasADi model")
+    model = build_model(db, ModelOptions.from_hull(hull))
+    return build_fmu(model, out_path, fmi_version, progress=progress, **kwargs)

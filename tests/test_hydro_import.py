@@ -405,3 +405,31 @@ def test_period_as_frequency_dimension_and_extra_dimensions(ds, db):
     two_rho = xr.concat([ds, ds.assign_coords(rho=1000.0)], dim="rho")
     with pytest.raises(SeakeepError, match="rho"):
         load_hydro(two_rho)
+
+
+def test_seakeep_build_hydro_flag_makes_a_valid_fmu(ds, tmp_path):
+    """`seakeep build box --hydro barge.nc`: the panel-code database, not strip theory, goes
+    into the FMU (its documentation names the import), and FMPy validates it."""
+    from fmpy.validation import validate_fmu
+
+    from seakeep_model.cli import main
+
+    nc = tmp_path / "barge.nc"
+    cpt.export_dataset(str(nc), ds)
+    out = tmp_path / "barge.fmu"
+    assert main(["build", "box", "--hydro", str(nc), "-o", str(out), "-q"]) == 0
+    assert validate_fmu(str(out)) == []
+    import zipfile
+
+    with zipfile.ZipFile(out) as z:
+        doc = z.read("documentation/index.html").decode()
+    assert "capytaine" in doc.lower() or str(nc) in doc
+
+
+def test_seakeep_build_hydro_flag_errors(tmp_path, capsys):
+    from seakeep_model.cli import main
+
+    assert main(["build", "box", "--hydro", str(tmp_path / "missing.nc"), "-q"]) == 2
+    assert "no such file" in capsys.readouterr().err
+    assert main(["build", "box", "--hydro", "x.nc", "--model", "nonlinear", "-q"]) == 2
+    assert "linear model only" in capsys.readouterr().err

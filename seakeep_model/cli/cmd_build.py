@@ -29,6 +29,10 @@ def register(parser: argparse.ArgumentParser) -> None:
                              "(default); nonlinear: large-amplitude heave-pitch-roll in one "
                              "regular wave (slow to compile); combined: both, switched by "
                              "the parameter model.nonlinear")
+    parser.add_argument("--hydro", default=None, metavar="FILE",
+                        help="take the hydrodynamics from a panel code instead of strip "
+                             "theory: a Capytaine dataset (.nc) or WAMIT output (.1/.3/.hst "
+                             "with a mass .toml); zero speed; linear model only")
     parser.add_argument("-q", "--quiet", action="store_true", help="no progress lines")
 
 
@@ -49,8 +53,19 @@ def run(args: argparse.Namespace) -> int:
         if not args.quiet:
             print(f"[{time.perf_counter() - t0:6.1f} s] {msg}", file=sys.stderr, flush=True)
 
-    path = build_from_hull(args.hull, out, args.fmi, progress=progress, kind=args.model,
-                           max_step=args.max_step)
+    if args.hydro is not None:
+        from build_fmu.hull import build_from_hydro
+
+        if args.model != "linear":
+            raise SeakeepError(f"--hydro with --model {args.model}: panel-code databases "
+                               "feed the linear model only")
+        if not Path(args.hydro).exists():
+            raise SeakeepError(f"--hydro {args.hydro}: no such file")
+        path = build_from_hydro(args.hull, args.hydro, out, args.fmi, progress=progress,
+                                max_step=args.max_step)
+    else:
+        path = build_from_hull(args.hull, out, args.fmi, progress=progress, kind=args.model,
+                               max_step=args.max_step)
     progress(f"done: {path} (FMI {args.fmi}.0)")
     print(path)
     return 0
