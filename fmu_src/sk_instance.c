@@ -473,7 +473,7 @@ int sk_get_derivatives(sk_instance *s, double *dx, size_t nx)
 int sk_do_step(sk_instance *s, double t, double h)
 {
     const sk_model *m = s->m;
-    double max_step = role(s, SK_ROLE_MAX_STEP, 0.01), sub, tt;
+    double max_step = role(s, SK_ROLE_MAX_STEP, 0.01), sub, tt, nd;
     double *x0 = s->xdot_buf;   /* scratch: the state at the start, restored on failure */
     long n, i;
     int rc;
@@ -484,11 +484,11 @@ int sk_do_step(sk_instance *s, double t, double h)
                      "%.17g s", t, s->time);
     /* substeps: h / max_step rounded up, with a slack of 1e-6 so that a step that exceeds
      * max_step only by the rounding of t_next - t (importers at large t) is not split */
-    n = (long)ceil(h / max_step * (1.0 - 1e-6));
-    if (n < 1) n = 1;
-    if (n > 100000000L)
-        return error(s, "fmiDoStep: step %g s needs %ld substeps of 'solver.max_step' %g s", h, n,
-                     max_step);
+    nd = ceil(h / max_step * (1.0 - 1e-6));   /* compared as a double: may exceed a long */
+    if (nd > 1e8)
+        return error(s, "fmiDoStep: step %g s needs %.3g substeps of 'solver.max_step' %g s", h,
+                     nd, max_step);
+    n = nd < 1.0 ? 1 : (long)nd;
     sub = h / (double)n;
     memcpy(x0, s->v + OFF_X(m), (size_t)m->nx * sizeof(double));
     tt = s->time;
