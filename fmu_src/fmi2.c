@@ -456,37 +456,45 @@ fmi2Status fmi2CancelStep(fmi2Component c)
     return (fmi2Status)sk_fail(W(c)->s, SK_ERROR);
 }
 
+/* the status kinds this FMU does not have (steps are never asynchronous): Discard, logged */
+static fmi2Status no_status(fmi2Component c, const char *fn, fmi2StatusKind s)
+{
+    sk_log(W(c)->s, SK_DISCARD, "logStatusDiscard", "%s: status kind %d is not available "
+           "(steps are never asynchronous)", fn, (int)s);
+    return fmi2Discard;
+}
+
 fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *value)
 {
-    (void)s; (void)value;
+    (void)value;
     CHECK("fmi2GetStatus", SK_S_ANY);
-    return fmi2Discard;
+    return no_status(c, "fmi2GetStatus", s);
 }
 
 fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *value)
 {
     CHECK("fmi2GetRealStatus", SK_S_ANY);
     if (s == fmi2LastSuccessfulTime && value) { *value = W(c)->s->time; return fmi2OK; }
-    return fmi2Discard;
+    return no_status(c, "fmi2GetRealStatus", s);
 }
 
 fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer *value)
 {
-    (void)s; (void)value;
+    (void)value;
     CHECK("fmi2GetIntegerStatus", SK_S_ANY);
-    return fmi2Discard;
+    return no_status(c, "fmi2GetIntegerStatus", s);
 }
 
 fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean *value)
 {
     CHECK("fmi2GetBooleanStatus", SK_S_ANY);
     if (s == fmi2Terminated && value) { *value = fmi2False; return fmi2OK; }
-    return fmi2Discard;
+    return no_status(c, "fmi2GetBooleanStatus", s);
 }
 
 fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String *value)
 {
-    (void)s; (void)value;
+    (void)value;
     CHECK("fmi2GetStringStatus", SK_S_ANY);
-    return fmi2Discard;
+    return no_status(c, "fmi2GetStringStatus", s);
 }
