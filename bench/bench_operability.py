@@ -6,12 +6,13 @@
 Sweep: the shipped 12 Tp x 12 Hs scatter diagram (north_atlantic_illustrative) x 13 headings
 (0..180 deg) x 4 speeds (Fn 0, 0.1, 0.2, 0.3) under NORDFORSK 1987 (merchant ships); 52
 cells (speed x heading), each solving its RAOs once and evaluating 6 criteria at 12 Tp (the
-Hs dimension follows from linear scaling). Timed: the serial run; the same sweep on an
-already started LocalCluster of --workers processes (1 thread each); the cluster start-up
-separately. Reported: wall times, the serial / Dask ratio for the whole sweep and for the
-cells alone (the StripModel is built once on the calling side in both), and whether the
-results are bit-identical. Prints a table and writes JSON. The machine may be shared: the
-numbers are what this run saw.
+Hs dimension follows from linear scaling). The StripModel (section hydrodynamics) is built
+once and shared, as run_operability does on the calling side; then the 52 cells are run
+serially and on an already started LocalCluster of --workers processes (1 thread each),
+alternately, twice each, best of each kept; the cluster start-up is timed separately.
+Reported: wall times, the serial / Dask ratio for the cells and for the whole sweep
+(model + cells), and whether the results are bit-identical. Prints a table and writes JSON.
+The machine may be shared: the numbers are what this run saw.
 """
 
 from __future__ import annotations
@@ -33,56 +34,80 @@ def main() -> None:
     args = parser.parse_args()
 
     from seakeep_model.hull import load_hull
-    from seakeep_model.operability import load_criteria, load_scatter, run_operability
-    from seakeep_model.operability.sweep import local_cluster_client
+    from seakeep_model.operability import load_criteria, load_scatter
+    from seakeep_model.operability.sweep import (
+        assemble,
+        local_cluster_client,
+        prepare,
+        run_cells_dask,
+        run_cells_serial,
+    )
 
     hull = load_hull(args.hull)
     scatter = load_scatter("north_atlantic_illustrative")
     criteria = load_criteria("nordforsk_1987_merchant")
     speeds = np.array([0.0, 0.1, 0.2, 0.3]) * math.sqrt(hull.g * hull.length)
     headings = np.arange(0.0, 181.0, 15.0)
-    kw = {"speeds": speeds, "headings_deg": headings}
 
-    serial = run_operability(hull, scatter, criteria, scheduler="serial", **kw)
+    t0 = time.perf_counter()
+    hull, speeds, headings, omega, offsets, weights, resolved, spectra, model = prepare(
+        hull, scatter, criteria, speeds, headings)
+    model_s = time.perf_counter() - t0
+    args_cells = (model, omega, speeds, headings, offsets, weights, resolved, spectra)
+
+    def timed(fn, *a):
+        t = time.perf_counter()
+        out = fn(*a)
+        return time.perf_counter() - t, out
+
     t0 = time.perf_counter()
     client, cluster = local_cluster_client(args.workers)     # as `--scheduler local` does
     client.run(lambda: __import__("seakeep_model.operability.cell"))   # warm the workers
     startup = time.perf_counter() - t0
-    try:
-        dask = run_operability(hull, scatter, criteria, scheduler=client, **kw)
+    try:   # alternate serial and Dask twice, keep the best of each (the machine is shared)
+        s1, serial_cells = timed(run_cells_serial, *args_cells)
+        d1, dask_cells = timed(run_cells_dask, client, *args_cells)
+        s2, _ = timed(run_cells_serial, *args_cells)
+        d2, _ = timed(run_cells_dask, client, *args_cells)
     finally:
         client.close()
         cluster.close()
+    serial_s, dask_s = min(s1, s2), min(d1, d2)
+    serial = assemble(hull, scatter, criteria, resolved, speeds, headings, omega, serial_cells,
+                      {})
+    dask = assemble(hull, scatter, criteria, resolved, speeds, headings, omega, dask_cells, {})
     identical = all(np.array_equal(getattr(serial, n), getattr(dask, n), equal_nan=True)
-                    for n in ("hs_limit_by_criterion", "limiting_hs", "operability"))
-    s, d = serial.info, dask.info
+                    for n in ("hs_limit_by_criterion", "unit_value", "limiting_hs",
+                              "operability"))
     report = {
         "hull": hull.name, "cells": len(speeds) * len(headings),
         "sweep": {"tp": len(scatter.tp), "hs": len(scatter.hs), "headings": len(headings),
                   "speeds": len(speeds), "criteria": len(criteria.criteria),
-                  "omega": len(serial.omega)},
+                  "omega": len(omega)},
         "workers": args.workers, "cpu_count": os.cpu_count(),
-        "serial_s": s["total_s"], "serial_cells_s": s["total_s"] - s["model_s"],
-        "dask_s": d["total_s"], "dask_cells_s": d["total_s"] - d["model_s"],
-        "model_s": s["model_s"], "cluster_startup_s": startup,
-        "ratio_total": s["total_s"] / d["total_s"],
-        "ratio_cells": (s["total_s"] - s["model_s"]) / (d["total_s"] - d["model_s"]),
+        "model_s": model_s, "serial_cells_s": serial_s, "dask_cells_s": dask_s,
+        "serial_s": model_s + serial_s, "dask_s": model_s + dask_s,
+        "cluster_startup_s": startup,
+        "ratio_total": (model_s + serial_s) / (model_s + dask_s),
+        "ratio_cells": serial_s / dask_s,
+        "runs_s": {"serial": [s1, s2], "dask": [d1, d2]},
         "bit_identical": bool(identical),
         "operability_by_speed": serial.operability_by_speed.tolist(),
         "load_average": list(os.getloadavg()),
     }
     print(f"operability sweep, {hull.name}: {report['cells']} cells (13 headings x 4 speeds), "
-          f"12 Tp x 12 Hs, {len(criteria.criteria)} criteria, {len(serial.omega)} frequencies")
-    rows = [("serial, total", report["serial_s"]), ("serial, cells", report["serial_cells_s"]),
+          f"12 Tp x 12 Hs, {len(criteria.criteria)} criteria, {len(omega)} frequencies")
+    rows = [("strip model (once, shared)", report["model_s"]),
+            ("serial, cells (best of 2)", report["serial_cells_s"]),
+            (f"dask {args.workers} workers, cells (best of 2)", report["dask_cells_s"]),
+            ("serial, total", report["serial_s"]),
             (f"dask {args.workers} workers, total", report["dask_s"]),
-            (f"dask {args.workers} workers, cells", report["dask_cells_s"]),
-            ("strip model (once)", report["model_s"]),
             ("cluster start-up (not in dask)", report["cluster_startup_s"])]
     for name, value in rows:
-        print(f"  {name:<34} {value:8.2f} s")
-    print(f"  {'ratio serial/dask, total':<34} {report['ratio_total']:8.2f}")
-    print(f"  {'ratio serial/dask, cells':<34} {report['ratio_cells']:8.2f}")
-    print(f"  {'bit-identical':<34} {report['bit_identical']!s:>8}")
+        print(f"  {name:<40} {value:8.2f} s")
+    print(f"  {'ratio serial/dask, total':<40} {report['ratio_total']:8.2f}")
+    print(f"  {'ratio serial/dask, cells':<40} {report['ratio_cells']:8.2f}")
+    print(f"  {'bit-identical':<40} {report['bit_identical']!s:>8}")
     print(f"  load average {report['load_average'][0]:.1f} on {os.cpu_count()} CPUs")
     with open(args.out, "w", encoding="utf-8") as f:
         json.dump(report, f, indent=2)

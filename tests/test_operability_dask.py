@@ -40,8 +40,20 @@ def inputs():
 
 
 @pytest.fixture(scope="module")
-def serial(inputs):
-    return run_operability("wigley", *inputs, scheduler="serial", **KW)
+def prepared(inputs):
+    from seakeep_model.operability.sweep import prepare
+
+    return prepare("wigley", *inputs, KW["speeds"], KW["headings_deg"], KW["omega"])
+
+
+@pytest.fixture(scope="module")
+def serial(inputs, prepared):
+    from seakeep_model.operability.sweep import assemble, run_cells_serial
+
+    hull, speeds, headings, omega, offsets, weights, resolved, spectra, model = prepared
+    cells = run_cells_serial(model, omega, speeds, headings, offsets, weights, resolved,
+                             spectra)
+    return assemble(hull, *inputs, resolved, speeds, headings, omega, cells, {})
 
 
 @pytest.fixture(scope="module")
@@ -65,6 +77,26 @@ def test_existing_cluster_by_address_is_bit_identical(inputs, serial, cluster):
     _assert_identical(serial, res)
     op = serial.operability
     assert np.any((op > 0) & (op < 100))           # a sweep with something to compare
+
+
+def test_two_sweeps_on_one_client(prepared, serial, cluster):
+    """A client reused for a second sweep of the same model (same data scattered again)
+    gives the same cells (a regression: hashed scatter keys made the second sweep lose its
+    dependencies)."""
+    from seakeep_model.operability.sweep import run_cells_dask
+
+    hull, speeds, headings, omega, offsets, weights, resolved, spectra, model = prepared
+    args = (model, omega, speeds, headings, offsets, weights, resolved, spectra)
+    with distributed.Client(cluster) as client:
+        first = run_cells_dask(client, *args)
+        second = run_cells_dask(client, *args)
+    k = 0
+    for a, b in zip(first, second, strict=True):
+        assert np.array_equal(a.hs_limit, b.hs_limit)
+        i, j = a.speed_index, a.heading_index
+        assert np.array_equal(a.hs_limit, serial.hs_limit_by_criterion[i, j])
+        k += 1
+    assert k == len(speeds) * len(headings)
 
 
 def test_local_cluster_is_bit_identical(inputs, serial):

@@ -147,7 +147,10 @@ def run_cells_dask(client, model, omega, speeds, headings, offsets, weights, res
 
     cells = _cells(speeds, headings)
     t0 = time.perf_counter()
-    model_f, spectra_f, omega_f = client.scatter([model, spectra, omega], broadcast=True)
+    # hash=False: fresh keys, so a second sweep on the same client never refers to data that
+    # the first one's futures are releasing ("lost dependencies")
+    model_f, spectra_f, omega_f = client.scatter([model, spectra, omega], broadcast=True,
+                                                 hash=False)
     futures = [client.submit(evaluate_cell, model_f, omega_f, float(speeds[i]),
                              float(headings[j]), offsets, weights, resolved, spectra_f, i, j,
                              pure=False) for i, j in cells]
