@@ -1,7 +1,8 @@
 """Polar plots of an OperabilityResult: operability and limiting Hs over heading, per speed.
 
-Headings are drawn as the DESIGN's mu (180 deg head seas at the top, waves from ahead;
-90 deg waves travelling to starboard). Results for headings in [0, 180] are mirrored to
+Headings are drawn as the DESIGN's mu, at the side the waves come FROM, bow up: 180 deg
+(head seas) at the top, 0 (following) at the bottom, 90 (waves travelling to starboard,
+so coming from port) on the left. Results for headings in [0, 180] are mirrored to
 [180, 360] (a ship symmetric about its centre plane).
 """
 
