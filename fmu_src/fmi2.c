@@ -259,10 +259,16 @@ fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t 
 
 /* ---- FMU state ------------------------------------------------------------------------ */
 
+static fmi2Status null_argument(fmi2Component c, const char *fn)
+{
+    sk_log(W(c)->s, SK_ERROR, "logStatusError", "%s: NULL pointer argument", fn);
+    return (fmi2Status)sk_fail(W(c)->s, SK_ERROR);
+}
+
 fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *state)
 {
     CHECK("fmi2GetFMUstate", SK_S_ANY & ~SK_S_ERROR);
-    if (!state) return (fmi2Status)sk_fail(W(c)->s, SK_ERROR);
+    if (!state) return null_argument(c, "fmi2GetFMUstate");
     *state = sk_state_update(W(c)->s, *state);
     return *state ? fmi2OK : fmi2Error;
 }
@@ -287,7 +293,7 @@ fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *state)
 fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate state, size_t *size)
 {
     CHECK("fmi2SerializedFMUstateSize", SK_S_ANY & ~SK_S_ERROR);
-    if (!state || !size) return (fmi2Status)sk_fail(W(c)->s, SK_ERROR);
+    if (!state || !size) return null_argument(c, "fmi2SerializedFMUstateSize");
     memcpy(size, state, sizeof *size);
     return fmi2OK;
 }
@@ -296,7 +302,7 @@ fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate state, fmi2Byte s
                                  size_t size)
 {
     CHECK("fmi2SerializeFMUstate", SK_S_ANY & ~SK_S_ERROR);
-    if (!state || !serializedState) return (fmi2Status)sk_fail(W(c)->s, SK_ERROR);
+    if (!state || !serializedState) return null_argument(c, "fmi2SerializeFMUstate");
     return (fmi2Status)sk_state_serialize(W(c)->s, state, serializedState, size);
 }
 
@@ -305,7 +311,7 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedSta
 {
     void *snap;
     CHECK("fmi2DeSerializeFMUstate", SK_S_ANY & ~SK_S_ERROR);
-    if (!state || !serializedState) return (fmi2Status)sk_fail(W(c)->s, SK_ERROR);
+    if (!state || !serializedState) return null_argument(c, "fmi2DeSerializeFMUstate");
     snap = sk_state_deserialize(W(c)->s, serializedState, size);
     if (!snap) return fmi2Error;
     if (*state) sk_state_free(*state);
@@ -338,7 +344,7 @@ fmi2Status fmi2EnterEventMode(fmi2Component c)
 fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo *info)
 {
     CHECK("fmi2NewDiscreteStates", SK_S_EVENT);
-    if (!info) return (fmi2Status)sk_fail(W(c)->s, SK_ERROR);
+    if (!info) return null_argument(c, "fmi2NewDiscreteStates");
     info->newDiscreteStatesNeeded = fmi2False;
     info->terminateSimulation = fmi2False;
     info->nominalsOfContinuousStatesChanged = fmi2False;
