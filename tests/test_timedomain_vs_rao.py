@@ -25,7 +25,9 @@ pitch resonance (0.96), plus long waves. Steady amplitude within 2 % and phase w
   it cancels the Munk moment); heave and pitch change by < 0.3 %. The model WITHOUT the
   spring is checked against the plain RAO at speed in the frequency domain (its transfer
   function), where no steady state is needed.
-* Each run starts on the model's own periodic steady state (x0 = Re x^ with
+* The same model inside the FMU (built from the same SymbolicModel, run by FMPy from rest)
+  is checked at the roll resonance at U = 0 and at Fn 0.1 with the spring.
+* Each Python run starts on the model's own periodic steady state (x0 = Re x^ with
   x^ = (i w_e I - J)^-1 J_u X, the state-space solution, not the RAO) and runs 6 encounter
   periods, so no slow transient of the lightly damped roll or of the undamped sway/yaw drift
   has to die out; one run from rest with a ramp checks that this start changes nothing.
@@ -111,16 +113,17 @@ def _state_space_steady(model, w, mu, speed, spring):
     return np.linalg.solve(1j * we * np.eye(model.nx) - jx, ju[:, cols] @ force), we
 
 
-def _steady_amplitudes(ds, we, window_periods=4):
-    """Complex amplitudes Re{z e^{i we t}} of the motions over the last periods (+ a + b t:
-    the linear part absorbs a slow drift of the modes without restoring)."""
-    t = ds.time.values
+def _steady_amplitudes(t, series, we, window_periods=4):
+    """Complex amplitudes z of series["motion.<dof>"] ~ Re{z e^{i we t}} + a + b t over the
+    last periods (the linear part absorbs a slow drift of the modes without restoring)."""
+    t = np.asarray(t)
     sel = t >= t[-1] - window_periods * 2 * np.pi / we - 1e-9
     ts = t[sel]
     basis = np.stack([np.cos(we * ts), -np.sin(we * ts), np.ones_like(ts), ts], axis=1)
     out = {}
     for name in DOFS:
-        c, *_ = np.linalg.lstsq(basis, ds[f"motion.{name}"].values[sel], rcond=None)
+        y = np.asarray(series[f"motion.{name}"])[sel]
+        c, *_ = np.linalg.lstsq(basis, y, rcond=None)
         out[name] = c[0] + 1j * c[1]
     return out
 
@@ -160,7 +163,7 @@ def test_steady_regular_wave_response_equals_the_rao(ship, w, mu, speed_index, d
     assert we_model == pytest.approx(we, rel=1e-12)
     ds = simulate(model, 6 * 2 * np.pi / we, DT, waves=regular_wave(1.0, w, mu), speed=speed,
                   x0=xh.real, params={"model.spring.period_s": spring})
-    _compare(_steady_amplitudes(ds, we), ref, dofs, (w, mu, speed))
+    _compare(_steady_amplitudes(ds.time.values, ds, we), ref, dofs, (w, mu, speed))
 
 
 def test_the_reference_is_solve_rao(ship):
@@ -180,7 +183,7 @@ def test_run_from_rest_reaches_the_same_roll_resonance_response(ship):
     db, model, strip = ship
     ref, we = _rao(strip, 0.80, 90.0, 0.0)
     ds = simulate(model, 600.0, 0.1, waves=regular_wave(1.0, 0.80, 90.0), ramp_time=60.0)
-    _compare(_steady_amplitudes(ds, we), ref, LATERAL, "from rest")
+    _compare(_steady_amplitudes(ds.time.values, ds, we), ref, LATERAL, "from rest")
 
 
 def test_model_without_spring_has_the_rao_as_transfer_function(ship):
@@ -203,3 +206,36 @@ def test_model_without_spring_has_the_rao_as_transfer_function(ship):
                 err = np.abs(sim[big, d] - ref[big, d]) / np.abs(ref[big, d])
                 worst[name] = max(worst[name], float(err.max()))
     assert max(worst.values()) < 0.015, worst
+
+
+@pytest.fixture(scope="module")
+def wigley_fmu(ship, tmp_path_factory):
+    """The same SymbolicModel as an FMI 2.0 FMU (C code generated from it; 15-45 s)."""
+    from build_fmu import build_fmu
+
+    _, model, _ = ship
+    return str(build_fmu(model, tmp_path_factory.mktemp("fmu") / "wigley.fmu", 2,
+                         osp_beside=False))
+
+
+@pytest.mark.parametrize(("w", "mu", "speed_index"), [(0.80, 90.0, 0), (0.68, 135.0, 1)])
+def test_fmu_from_rest_reproduces_the_rao(ship, wigley_fmu, w, mu, speed_index):
+    """The FMU (co-simulation, its own SDIRK2, solver.max_step 0.05 s) from rest in one
+    regular wave: beam seas at the roll resonance at U = 0, and bow-quartering seas at Fn 0.1
+    (w_e 0.78, with the spring, as above). 600 s at a 0.2 s communication step: the
+    transients are gone (900 s, or a 0.1 s step, change no number by 1e-4); the fit over
+    the last 4 periods takes a linear drift out. Measured: sway -0.13 %, roll -0.24 %,
+    phases -0.24 deg at U = 0; within 0.43 % and 0.16 deg at Fn 0.1."""
+    from fmpy import simulate_fmu
+
+    db, model, strip = ship
+    speed = float(db.speed[speed_index])
+    spring = SPRING_S if speed > 0 else 0.0
+    ref, we = _rao(strip, w, mu, speed, _spring_matrices(model, speed) if spring else None)
+    res = simulate_fmu(wigley_fmu, stop_time=600.0, output_interval=0.2,
+                       start_values={"wave.amplitude": 1.0, "wave.omega": w,
+                                     "wave.heading": mu, "ship.speed": speed,
+                                     "model.spring.period_s": spring},
+                       output=[f"motion.{n}" for n in DOFS])
+    _compare(_steady_amplitudes(res["time"], res, we), ref, ALL if mu != 90.0 else LATERAL,
+             ("fmu", w, mu, speed))
