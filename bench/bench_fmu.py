@@ -59,7 +59,8 @@ def main() -> None:
         subprocess.run(["cc", "-std=c99", "-O2", "-DSK_HAVE_WAVES", "-I", str(s),
                         str(ROOT / "fmu_src" / "driver" / "sk_driver.c"),
                         *[str(s / f) for f in ("fmi2.c", "sk_instance.c", "sk_integrator.c",
-                                               "sk_excitation.c", "sk_waves.c", "model_data.c",
+                                               "sk_excitation.c", "sk_derivatives.c",
+                                               "sk_waves.c", "model_data.c",
                                                "skm_casadi.c")], "-o", str(exe), "-lm"],
                        check=True)
         t0 = time.perf_counter()

@@ -1,5 +1,7 @@
 """C code of one model: the CasADi functions (skm_casadi.c/.h) and the model data
-(model_data.c: dimensions, the variable table, the excitation table, the runtime roles).
+(model_data.c: dimensions, the variable table, the excitation table, the runtime roles, and
+SK_JACOBIANS: the dense Jacobians of xdot and y w.r.t. x, u and p for the directional and
+adjoint derivatives, fmu_src/sk_derivatives.h).
 
 Numbers are written as C99 hexadecimal floating constants, so the FMU holds exactly the
 doubles of the Python model."""
@@ -18,6 +20,8 @@ from build_fmu.variables import ROLES, VariableTable
 
 PREFIX = "skm_"
 FUNCTIONS = ("ode", "ode_jac_x", "out")
+# the Jacobian blocks of fmu_src/sk_derivatives.h, in the order of sk_jacobians
+JACOBIANS = ("ode_jac_x", "ode_jac_u", "ode_jac_p", "out_jac_x", "out_jac_u", "out_jac_p")
 _CAUSALITY = {"parameter": "SK_C_PARAMETER", "input": "SK_C_INPUT", "output": "SK_C_OUTPUT",
               "local": "SK_C_LOCAL"}
 _VARIABILITY = {"continuous": "SK_V_CONTINUOUS", "fixed": "SK_V_FIXED",
@@ -50,20 +54,31 @@ def _array(name: str, values, ctype: str = "double") -> str:
     return f"static const {ctype} {name}[{len(vals)}] = {{\n    {body}\n}};\n"
 
 
+def _expression(model, name: str, x, u, p):
+    """The symbolic output of model function `name` at (x, u, p): the model's own function
+    where it has one, else (ode_jac_p, out_jac_p) the CasADi Jacobian of ode/out w.r.t. p."""
+    f = getattr(model, name, None)
+    if f is not None:
+        return f(x, u, p)
+    base, wrt = name.split("_jac_")
+    return ca.jacobian(getattr(model, base)(x, u, p), {"x": x, "u": u, "p": p}[wrt])
+
+
 def generate_casadi(model, directory: Path) -> None:
-    """skm_casadi.c/.h with skm_ode, skm_ode_jac_x, skm_out (dense outputs). SX functions are
-    re-built with common-subexpression elimination (identical operations, so identical
-    results, ~30 % less code); other functions are wrapped as MX and expanded if possible."""
+    """skm_casadi.c/.h with skm_ode, skm_out and the Jacobians skm_ode_jac_x/u/p,
+    skm_out_jac_x/u/p (dense outputs). SX functions are re-built with common-subexpression
+    elimination (identical operations, so identical results, ~30 % less code); other functions
+    are wrapped as MX and expanded if possible."""
     gen = ca.CodeGenerator("skm_casadi.c", {"with_header": True, "prefix": PREFIX,
                                             "with_export": False, "casadi_int": "long long int",
                                             "casadi_real": "double"})
-    for name in FUNCTIONS:
-        f = getattr(model, name)
+    for name in dict.fromkeys(FUNCTIONS + JACOBIANS):
+        f = model.ode if name.startswith("ode") else model.out
         sym = ca.SX if f.is_a("SXFunction") else ca.MX
         x, u, p = (sym.sym(n, f.size1_in(i)) for i, n in enumerate("xup"))
         opts = {"cse": True} if sym is ca.SX else {}
-        w = ca.Function(PREFIX + name, [x, u, p], [ca.densify(f(x, u, p))], ["x", "u", "p"],
-                        ["r"], opts)
+        w = ca.Function(PREFIX + name, [x, u, p], [ca.densify(_expression(model, name, x, u, p))],
+                        ["x", "u", "p"], ["r"], opts)
         if sym is ca.MX:
             try:
                 w = w.expand()
@@ -100,6 +115,7 @@ def generate_model_data(model, table: VariableTable, model_name: str, token: str
         f"{model_name}: do not edit. */",
         "#include <math.h>",
         '#include "sk_model.h"',
+        '#include "sk_derivatives.h"',
         '#include "skm_casadi.h"',
         "",
     ]
@@ -119,7 +135,7 @@ def generate_model_data(model, table: VariableTable, model_name: str, token: str
     lines.append(_array("SPEED", speed))
     lines.append(_array("EXC_RE", rao.real.ravel()))
     lines.append(_array("EXC_IM", rao.imag.ravel()))
-    for name in ("ode", "ode_jac_x", "out"):
+    for name in dict.fromkeys(FUNCTIONS + JACOBIANS):
         lines.append(f"static const long long *{name}_sp(long long i) "
                      f"{{ return {PREFIX}{name}_sparsity_out(i); }}")
     roles = ", ".join(str(table.roles.get(r, -1)) for r in ROLES)
@@ -139,4 +155,6 @@ const sk_model SK_MODEL = {{
     {{{PREFIX}out, {PREFIX}out_work, out_sp}}
 }};
 """)
+    blocks = ",\n    ".join(f"{{{PREFIX}{n}, {PREFIX}{n}_work, {n}_sp}}" for n in JACOBIANS)
+    lines.append(f"const sk_jacobians SK_JACOBIANS = {{\n    {blocks}\n}};\n")
     return "\n".join(lines)

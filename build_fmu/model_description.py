@@ -118,7 +118,7 @@ def model_description_fmi2(model, table: VariableTable, model_name: str, identif
                       guid=token, description=description, generationTool=GENERATION_TOOL,
                       variableNamingConvention="structured", numberOfEventIndicators="0")
     common = {"modelIdentifier": identifier, "canGetAndSetFMUstate": "true",
-              "canSerializeFMUstate": "true", "providesDirectionalDerivative": "false",
+              "canSerializeFMUstate": "true", "providesDirectionalDerivative": "true",
               "canNotUseMemoryManagementFunctions": "true"}
     me = ET.SubElement(root, "ModelExchange", dict(common, completedIntegratorStepNotNeeded="true"))
     cs = ET.SubElement(root, "CoSimulation", dict(
@@ -190,8 +190,8 @@ def model_description_fmi3(model, table: VariableTable, model_name: str, identif
                       instantiationToken=token, description=description,
                       generationTool=GENERATION_TOOL, variableNamingConvention="structured")
     common = {"modelIdentifier": identifier, "canGetAndSetFMUState": "true",
-              "canSerializeFMUState": "true", "providesDirectionalDerivatives": "false",
-              "providesAdjointDerivatives": "false"}
+              "canSerializeFMUState": "true", "providesDirectionalDerivatives": "true",
+              "providesAdjointDerivatives": "true"}
     ET.SubElement(root, "ModelExchange", dict(common, needsCompletedIntegratorStep="false"))
     ET.SubElement(root, "CoSimulation", dict(
         common, canHandleVariableCommunicationStepSize="true", hasEventMode="false",

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "fmi2Functions.h"
+#include "sk_derivatives.h"
 #include "sk_instance.h"
 
 typedef struct {
@@ -324,12 +325,13 @@ fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReferenc
                                         size_t nKnown, const fmi2Real dvKnown[],
                                         fmi2Real dvUnknown[])
 {
-    (void)vUnknown_ref; (void)nUnknown; (void)vKnown_ref; (void)nKnown; (void)dvKnown;
-    (void)dvUnknown;
-    CHECK("fmi2GetDirectionalDerivative", SK_S_ANY);
-    sk_log(W(c)->s, SK_ERROR, "logStatusError",
-           "fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative=false)");
-    return (fmi2Status)sk_fail(W(c)->s, SK_ERROR);
+    /* partial derivatives from the CasADi Jacobians (sk_derivatives.h) */
+    CHECK("fmi2GetDirectionalDerivative",
+          SK_S_INIT | SK_S_STEP | SK_S_EVENT | SK_S_CONT | SK_S_TERMINATED);
+    return (fmi2Status)sk_partial_derivatives(W(c)->s, &SK_JACOBIANS,
+                                              "fmi2GetDirectionalDerivative", vUnknown_ref,
+                                              nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown,
+                                              0);
 }
 
 /* ---- Model Exchange ------------------------------------------------------------------- */

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "fmi3Functions.h"
+#include "sk_derivatives.h"
 #include "sk_instance.h"
 
 typedef struct {
@@ -423,16 +424,31 @@ fmi3Status fmi3DeserializeFMUState(fmi3Instance c, const fmi3Byte serializedStat
     return fmi3OK;
 }
 
+/* partial derivatives from the CasADi Jacobians (sk_derivatives.h) */
+static fmi3Status partials(fmi3Instance c, const char *fn, const fmi3ValueReference unknowns[],
+                           size_t nUnknowns, const fmi3ValueReference knowns[], size_t nKnowns,
+                           const fmi3Float64 seed[], size_t nSeed, fmi3Float64 sensitivity[],
+                           size_t nSensitivity, int adjoint)
+{
+    size_t want_seed = adjoint ? nUnknowns : nKnowns, want_sens = adjoint ? nKnowns : nUnknowns;
+    if (nSeed != want_seed || nSensitivity != want_sens)
+        return FAIL("%s: nSeed = %lu and nSensitivity = %lu, expected %lu and %lu (all "
+                    "variables are scalars)", fn, (unsigned long)nSeed,
+                    (unsigned long)nSensitivity, (unsigned long)want_seed,
+                    (unsigned long)want_sens);
+    return (fmi3Status)sk_partial_derivatives(W(c)->s, &SK_JACOBIANS, fn, unknowns, nUnknowns,
+                                              knowns, nKnowns, seed, sensitivity, adjoint);
+}
+
 fmi3Status fmi3GetDirectionalDerivative(fmi3Instance c, const fmi3ValueReference unknowns[],
                                         size_t nUnknowns, const fmi3ValueReference knowns[],
                                         size_t nKnowns, const fmi3Float64 seed[], size_t nSeed,
                                         fmi3Float64 sensitivity[], size_t nSensitivity)
 {
-    (void)unknowns; (void)nUnknowns; (void)knowns; (void)nKnowns; (void)seed; (void)nSeed;
-    (void)sensitivity; (void)nSensitivity;
-    CHECK("fmi3GetDirectionalDerivative", SK_S_ANY);
-    return FAIL("fmi3GetDirectionalDerivative: not provided "
-                "(providesDirectionalDerivatives=false)%s", "");
+    CHECK("fmi3GetDirectionalDerivative",
+          SK_S_INIT | SK_S_STEP | SK_S_EVENT | SK_S_CONT | SK_S_TERMINATED);
+    return partials(c, "fmi3GetDirectionalDerivative", unknowns, nUnknowns, knowns, nKnowns,
+                    seed, nSeed, sensitivity, nSensitivity, 0);
 }
 
 fmi3Status fmi3GetAdjointDerivative(fmi3Instance c, const fmi3ValueReference unknowns[],
@@ -440,11 +456,10 @@ fmi3Status fmi3GetAdjointDerivative(fmi3Instance c, const fmi3ValueReference unk
                                     size_t nKnowns, const fmi3Float64 seed[], size_t nSeed,
                                     fmi3Float64 sensitivity[], size_t nSensitivity)
 {
-    (void)unknowns; (void)nUnknowns; (void)knowns; (void)nKnowns; (void)seed; (void)nSeed;
-    (void)sensitivity; (void)nSensitivity;
-    CHECK("fmi3GetAdjointDerivative", SK_S_ANY);
-    return FAIL("fmi3GetAdjointDerivative: not provided (providesAdjointDerivatives=false)%s",
-                "");
+    CHECK("fmi3GetAdjointDerivative",
+          SK_S_INIT | SK_S_STEP | SK_S_EVENT | SK_S_CONT | SK_S_TERMINATED);
+    return partials(c, "fmi3GetAdjointDerivative", unknowns, nUnknowns, knowns, nKnowns, seed,
+                    nSeed, sensitivity, nSensitivity, 1);
 }
 
 /* ---- configuration, clocks: none -------------------------------------------------------- */

@@ -247,7 +247,7 @@ def test_c_driver_under_address_and_undefined_sanitizers(built, tmp_path):
               "-fno-sanitize-recover=all", "-DSK_HAVE_WAVES", "-I", str(src),
               str(FMU_SRC / "driver" / "sk_driver.c"),
               *[str(src / f) for f in ("fmi2.c", "sk_instance.c", "sk_integrator.c",
-                                       "sk_excitation.c", "sk_waves.c")],
+                                       "sk_excitation.c", "sk_derivatives.c", "sk_waves.c")],
               str(tmp_path / "model_data.c.o"), str(tmp_path / "skm_casadi.c.o"),
               "-o", str(exe), "-lm"], tmp_path)
     res = subprocess.run([str(exe), "check"], capture_output=True, text=True, timeout=60)
