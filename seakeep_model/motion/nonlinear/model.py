@@ -180,6 +180,17 @@ def _clamp(v, lo: float, hi: float):
     return ca.fmin(ca.fmax(v, lo), hi)
 
 
+def _pair_sum(terms: list):
+    """Sum of per-station terms, each station first added to its mirror station (i, S-1-i):
+    for a fore-aft symmetric hull at rest the pitch terms then cancel to exactly 0, so a state
+    that should stay 0 carries no round-off noise (relative Newton tests need that)."""
+    n = len(terms)
+    total = terms[n // 2] if n % 2 else 0.0
+    for i in range(n // 2):
+        total = total + (terms[i] + terms[n - 1 - i])
+    return total
+
+
 def _series(area, first, higher, kz, zs: float):
     """G = int int e^{-k' z} dA = sum_n (kz)^n / n! M_n, kz = -k' z_scale, from the area, the
     first moment and the higher nondimensional moments M_2.. (tables.py)."""
@@ -370,10 +381,8 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
 
     cols = {n: [] for n in ("h", "A", "S", "b", "fB", "fFK", "fm", "mp", "w", "Gk", "hd",
                             "wdot", "acc")}
-    qz = qt = 0.0                           # generalized forces (non-acceleration part)
-    s0 = s1 = s2 = 0.0
-    t_fluid = 0.0
-    i_t = vol = mom1 = 0.0
+    # per-station terms, summed afterwards mirror-pairwise (_pair_sum)
+    acc_terms = {n: [] for n in ("qz", "qt", "s0", "s1", "s2", "t_fluid", "i_t", "vol", "mom1")}
     ends = {}
     for i in range(n_st):
         xi, wi = float(xs[i]), float(wq[i])
@@ -407,20 +416,21 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
         hdot = ca.jtimes(h, pos, posd)
         f_m = -(mprime * (-zd * thd * s + speed * c * thd - vdot) + w_rel * mdot) \
             - bprime * w_rel
-        qz = qz + wi * (f_b + f_fk + c * f_m)
-        qt = qt + wi * (rho * g * (xi * c * area + s * first) - xi * c * f_fk - xi * f_m
-                        + speed * mprime * w_rel)
-        s0, s1, s2 = s0 + wi * mprime, s1 + wi * xi * mprime, s2 + wi * xi**2 * mprime
-        t_fluid = t_fluid + 0.5 * wi * mprime * w_rel**2
-        i_t = i_t + wi * width**3 / 12.0
-        vol = vol + wi * area
-        mom1 = mom1 + wi * first
+        for key, val in (("qz", f_b + f_fk + c * f_m),
+                         ("qt", rho * g * (xi * c * area + s * first) - xi * c * f_fk
+                          - xi * f_m + speed * mprime * w_rel),
+                         ("s0", mprime), ("s1", xi * mprime), ("s2", xi**2 * mprime),
+                         ("t_fluid", 0.5 * mprime * w_rel**2), ("i_t", width**3 / 12.0),
+                         ("vol", area), ("mom1", first)):
+            acc_terms[key].append(wi * val)
         if i in (0, n_st - 1):
             ends[i] = mprime * w_rel
         for key, val in (("h", h), ("A", area), ("S", first), ("b", width), ("fB", f_b),
                          ("fFK", f_fk), ("fm", f_m), ("mp", mprime), ("w", w_rel),
                          ("hd", hdot), ("wdot", vdot)):
             cols[key].append(val)
+    qz, qt, s0, s1, s2, t_fluid, i_t, vol, mom1 = (_pair_sum(acc_terms[n]) for n in (
+        "qz", "qt", "s0", "s1", "s2", "t_fluid", "i_t", "vol", "mom1"))
     # convective end terms (integration by parts of U d/dx (m' w))
     x0, x1 = float(xs[0]), float(xs[-1])
     qz = qz + speed * c * (ends[n_st - 1] - ends[0])
