@@ -630,6 +630,43 @@ int sk_state_serialize(sk_instance *s, const void *snapshot, char *buf, size_t s
     return SK_OK;
 }
 
+/* Bytes from outside (a corrupted file, another build) must hold a state this instance can
+ * be in: time, travel and every value finite (a state is never taken in the Error state, so
+ * outputs and derivatives are finite too), Integer and Boolean variables integral within their
+ * min/max (an Integer beyond int32 would overflow fmiGetInteger's conversion). Logs why not. */
+static int state_values_valid(sk_instance *s, const char *buf, const sk_state_header *h)
+{
+    const sk_model *m = s->m;
+    const char *d = buf + sizeof *h;
+    size_t i, n = (size_t)h->nvalues + 5 * (size_t)h->ncomp;
+    int k;
+    if (!isfinite(h->time) || !isfinite(h->travel_ref) || !isfinite(h->travel_t)) {
+        error(s, "fmiDeSerializeFMUstate: the state's time %g s is not finite", h->time);
+        return 0;
+    }
+    for (i = 0; i < n; i++) {
+        double x;
+        memcpy(&x, d + i * sizeof x, sizeof x);
+        if (!isfinite(x)) {
+            error(s, "fmiDeSerializeFMUstate: the state holds a non-finite value (%g) for '%s'",
+                  x, i < (size_t)h->nvalues ? name_at(m, (int)i) : "a wave component");
+            return 0;
+        }
+    }
+    for (k = 0; k < m->nvars; k++) {
+        const sk_var *v = &m->vars[k];
+        double x;
+        if (v->type == SK_T_REAL) continue;
+        memcpy(&x, d + (size_t)v->offset * sizeof x, sizeof x);
+        if (x != floor(x) || x < v->min || x > v->max || fabs(x) > 2147483647.0) {
+            error(s, "fmiDeSerializeFMUstate: the state's value %g of '%s' is not a valid %s",
+                  x, v->name, TYPE_NAME[v->type]);
+            return 0;
+        }
+    }
+    return 1;
+}
+
 void *sk_state_deserialize(sk_instance *s, const char *buf, size_t size)
 {
     char *block;
@@ -642,6 +679,7 @@ void *sk_state_deserialize(sk_instance *s, const char *buf, size_t size)
         error(s, "fmiDeSerializeFMUstate: the bytes are not a state of this model");
         return NULL;
     }
+    if (!state_values_valid(s, buf, &h)) return NULL;
     block = malloc(sizeof(size_t) + size);
     if (!block) { error(s, "fmiDeSerializeFMUstate: out of memory"); return NULL; }
     memcpy(block, &size, sizeof size);
