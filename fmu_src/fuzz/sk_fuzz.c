@@ -147,6 +147,9 @@ static int end(slot *s, int status, int loggable)
     return status;
 }
 
+/* the FMI state of an instance, read from the core (both wrappers start with sk_instance *) */
+static int fmi_state(const slot *s) { return (*(sk_instance *const *)s->c)->state; }
+
 /* ---- random arguments ------------------------------------------------------------------- */
 static const sk_var *sk_find_pub(unsigned int vr)
 {
@@ -232,6 +235,15 @@ static size_t fill_vrs(unsigned int *vr, int type)
     return n;
 }
 
+static size_t integer_vrs(unsigned int *vr)
+{
+    size_t n = 0;
+    int k;
+    for (k = 0; k < SK_MODEL.nvars && n < MAX_NV; k++)
+        if (SK_MODEL.vars[k].type == SK_T_INTEGER) vr[n++] = SK_MODEL.vars[k].vr;
+    return n;
+}
+
 static void check_finite(const double *v, size_t n, const unsigned int *vr)
 {
     size_t i;
@@ -248,7 +260,7 @@ static char *corrupt(const char *src, size_t size, size_t *out_size)
 {
     size_t n = size, i;
     char *b;
-    int how = rint_below(4);
+    int how = rint_below(5);
     if (how == 1 && n > 0) n = (size_t)rint_below((int)n);        /* truncated */
     if (how == 2) n = size + 1 + (size_t)rint_below(64);           /* extended */
     b = malloc(n ? n : 1);
@@ -261,6 +273,15 @@ static char *corrupt(const char *src, size_t size, size_t *out_size)
                                            : (size_t)rint_below((int)n);
             b[at] = (char)rnd();
         }
+    if (how == 4 && n >= 64) {   /* an extreme double over one 8-byte slot of the payload */
+        static const double EXTREME[5] = {NAN, HUGE_VAL, -1e300, 1e300, 4.5e15};
+        /* white box: sk_instance.c's state header is 40 bytes, then the value array; half
+         * of the time hit the slot of a random variable (an Integer one is the worst case) */
+        const sk_var *v = random_var();
+        size_t at = chance(0.5) && 40 + 8 * (size_t)v->offset + 8 <= n
+                        ? 40 + 8 * (size_t)v->offset : 8 * (size_t)rint_below((int)(n / 8));
+        memcpy(b + at, &EXTREME[rint_below(5)], sizeof(double));
+    }
     *out_size = n;
     return b;
 }
@@ -290,8 +311,6 @@ static double good_value(const sk_var *v)
     return x;
 }
 
-/* the FMI state of an instance, read from the core (both wrappers start with sk_instance *) */
-static int fmi_state(const slot *s) { return (*(sk_instance *const *)s->c)->state; }
 
 /* ---- instances -------------------------------------------------------------------------- */
 static void do_free(slot *s)
@@ -418,7 +437,15 @@ static void fuzz2_op(slot *s, int op)
         if (!s->state[k]) return;
         begin(s, "fmi2SetFMUstate");
         st = fmi2SetFMUstate(c, s->state[k]);
-        if (st == 0) { fmi2Real tt; fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &tt); s->t = tt; }
+        if (st == 0) {
+            fmi2Real tt;
+            fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &tt);
+            s->t = tt;
+            end(s, st, 1);
+            n = integer_vrs(vr);   /* read the Integers of the restored state */
+            begin(s, "fmi2GetInteger after fmi2SetFMUstate");
+            st = fmi2GetInteger(c, vr, n, iv);
+        }
         break;
     }
     case 20: {
@@ -441,11 +468,14 @@ static void fuzz2_op(slot *s, int op)
         int k = rint_below(2);
         size_t size;
         char *b;
+        int before;
         if (!s->ser) return;
+        before = fmi_state(s);
         b = chance(0.6) ? corrupt(s->ser, s->ser_size, &size) : NULL;
         begin(s, "fmi2DeSerializeFMUstate");
         if (b) st = fmi2DeSerializeFMUstate(c, b, size, (fmi2FMUstate *)&s->state[k]);
         else st = fmi2DeSerializeFMUstate(c, s->ser, s->ser_size, (fmi2FMUstate *)&s->state[k]);
+        if (!b && st != 0 && before != SK_S_ERROR) violation("the FMU's own serialized state was refused");
         free(b);
         break;
     }
@@ -597,7 +627,16 @@ static void fuzz3_op(slot *s, int op)
         if (!s->state[k]) return;
         begin(s, "fmi3SetFMUState");
         st = fmi3SetFMUState(c, s->state[k]);
-        if (st == 0) { unsigned int z = 0; double tt; fmi3GetFloat64(c, &z, 1, &tt, 1); s->t = tt; }
+        if (st == 0) {
+            unsigned int z = 0;
+            double tt;
+            fmi3GetFloat64(c, &z, 1, &tt, 1);
+            s->t = tt;
+            end(s, st, 1);
+            n = integer_vrs(vr);   /* read the Integers of the restored state */
+            begin(s, "fmi3GetInt32 after fmi3SetFMUState");
+            st = fmi3GetInt32(c, vr, n, iv, n);
+        }
         break;
     }
     case 20: {
@@ -621,12 +660,15 @@ static void fuzz3_op(slot *s, int op)
         int k = rint_below(2);
         size_t size;
         char *b;
+        int before;
         if (!s->ser) return;
+        before = fmi_state(s);
         b = chance(0.6) ? corrupt(s->ser, s->ser_size, &size) : NULL;
         begin(s, "fmi3DeserializeFMUState");
         if (b) st = fmi3DeserializeFMUState(c, (fmi3Byte *)b, size, (fmi3FMUState *)&s->state[k]);
         else st = fmi3DeserializeFMUState(c, (fmi3Byte *)s->ser, s->ser_size,
                                           (fmi3FMUState *)&s->state[k]);
+        if (!b && st != 0 && before != SK_S_ERROR) violation("the FMU's own serialized state was refused");
         free(b);
         break;
     }
