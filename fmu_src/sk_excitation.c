@@ -99,22 +99,66 @@ void sk_excitation_lookup(const sk_model *m, double omega, double heading_deg, d
     for (j = 1; j < 6; j += 2) { re[j] *= sign_lat; im[j] *= sign_lat; }
 }
 
-/* add one component's excitation and elevations into the accumulators */
-static void add_component(const sk_model *m, double a, double w, double mu_deg, double eps,
-                          double k, const double *xre, const double *xim, double t,
-                          double travel, double force[6], double *elev0, double *elev_pts)
+/* sin and cos by Cody-Waite reduction (pi/2 = P1 + P1T, P1 of 33 bits, so fn * P1 is exact
+ * for |fn| < 2^20) and the fdlibm kernels on [-pi/4, pi/4]; libm for larger |x|. */
+static void sincos_fast(double x, double *s, double *c)
 {
-    double mu = mu_deg * (3.14159265358979323846 / 180.0);
-    double cmu = cos(mu), smu = sin(mu);
-    double psi = w * t - k * travel * cmu - eps;
-    double cp = cos(psi), sp = sin(psi);
+    static const double P1 = 1.57079632673412561417e+00, P1T = 6.07710050650619224932e-11;
+    static const double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03,
+        S3 = -1.98412698298579493134e-04, S4 = 2.75573137070700676789e-06,
+        S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
+    static const double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
+        C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
+        C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
+    double y, fn, r, z, sr, cr;
+    long n;
+    unsigned long q;
+    if (!(fabs(x) < 8.0e5)) { *s = sin(x); *c = cos(x); return; }
+    y = x * 0.63661977236758134308;                      /* x / (pi/2) */
+    n = (long)(y + (y >= 0.0 ? 0.5 : -0.5));             /* nearest integer (ties away) */
+    fn = (double)n;
+    r = (x - fn * P1) - fn * P1T;
+    z = r * r;
+    sr = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
+    cr = 1.0 - 0.5 * z + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
+    q = (unsigned long)n & 3u;
+    if (q == 0) { *s = sr; *c = cr; }
+    else if (q == 1) { *s = cr; *c = -sr; }
+    else if (q == 2) { *s = -sr; *c = -cr; }
+    else { *s = -cr; *c = sr; }
+}
+
+void sk_sincos(double x, double *s, double *c) { sincos_fast(x, s, c); }
+
+/* add one component's excitation and elevations into the accumulators: amplitude a, phase
+ * psi = w t - kc travel - eps (kc = k cos mu), axre/axim = a X (6), apc/aps (npoints) = a cos,
+ * a sin of the point's phase k (x cos mu + y sin mu); the elevation at a point is
+ * a cos(k (x cos mu + y sin mu) - psi). */
+static void add_component(int npoints, double a, double psi, const double *axre,
+                          const double *axim, const double *apc, const double *aps,
+                          double force[6], double *elev0, double *elev_pts)
+{
+    double cp, sp;
     int j, q;
-    for (j = 0; j < 6; j++) force[j] += a * (xre[j] * cp - xim[j] * sp);
+    sincos_fast(psi, &sp, &cp);
+    for (j = 0; j < 6; j++) force[j] += axre[j] * cp - axim[j] * sp;
     *elev0 += a * cp;
-    for (q = 0; q < m->npoints; q++) {
-        double x = m->point_xy[2 * q], y = m->point_xy[2 * q + 1];
-        elev_pts[q] += a * cos(k * ((x + travel) * cmu + y * smu) - w * t + eps);
+    for (q = 0; q < npoints; q++) elev_pts[q] += apc[q] * cp + aps[q] * sp;
+}
+
+/* a X, a cos/sin of the points' phases and k cos mu of one component */
+static void component_terms(const sk_model *m, int npoints, double a, double mu_deg, double k,
+                            double *axre, double *axim, double *apc, double *aps, double *kc)
+{
+    double mu = mu_deg * (3.14159265358979323846 / 180.0), cmu = cos(mu), smu = sin(mu);
+    int j, q;
+    for (j = 0; j < 6; j++) { axre[j] *= a; axim[j] *= a; }
+    for (q = 0; q < npoints; q++) {
+        double x = m->point_xy[2 * q], y = m->point_xy[2 * q + 1], ph = k * (x * cmu + y * smu);
+        apc[q] = a * cos(ph);
+        aps[q] = a * sin(ph);
     }
+    *kc = k * cmu;
 }
 
 void sk_sea_fill(const sk_model *m, sk_sea *sea, double t, double travel, double *v)
@@ -131,29 +175,53 @@ void sk_sea_fill(const sk_model *m, sk_sea *sea, double t, double travel, double
         double mu = m->role[SK_ROLE_WAVE_HEADING] >= 0 ? v[m->role[SK_ROLE_WAVE_HEADING]] : 180.0;
         if (a != 0.0 && w > 0.0) {
             if (!sea->reg_valid || sea->reg_key[0] != w || sea->reg_key[1] != mu
-                || sea->reg_key[2] != speed) {
+                || sea->reg_key[2] != speed || sea->reg_key[3] != a) {
                 sea->reg_key[0] = w; sea->reg_key[1] = mu; sea->reg_key[2] = speed;
+                sea->reg_key[3] = a;
                 sea->reg_k = sk_wave_number(w, m->g, m->depth);
                 sk_excitation_lookup(m, w, mu, speed, sea->reg_xre, sea->reg_xim);
+                component_terms(m, npts, a, mu, sea->reg_k, sea->reg_xre, sea->reg_xim,
+                                sea->reg_pc, sea->reg_ps, &sea->reg_kc);
                 sea->reg_valid = 1;
             }
-            add_component(m, a, w, mu, 0.0, sea->reg_k, sea->reg_xre, sea->reg_xim, t, travel,
-                          force, &elev0, elev_pts);
+            add_component(npts, a, w * t - sea->reg_kc * travel, sea->reg_xre, sea->reg_xim,
+                          sea->reg_pc, sea->reg_ps, force, &elev0, elev_pts);
         }
     }
     /* the irregular sea */
     if (sea->n > 0) {
+        int np = m->npoints;
         if (!sea->cache_valid || sea->cache_speed != speed) {
-            for (j = 0; j < sea->n; j++)
+            for (j = 0; j < sea->n; j++) {
                 sk_excitation_lookup(m, sea->omega[j], sea->heading_deg[j], speed,
                                      sea->xre + 6 * j, sea->xim + 6 * j);
+                component_terms(m, np, sea->amp[j], sea->heading_deg[j], sea->k[j],
+                                sea->xre + 6 * j, sea->xim + 6 * j, sea->pc + np * j,
+                                sea->ps + np * j, sea->kc + j);
+            }
             sea->cache_speed = speed;
             sea->cache_valid = 1;
         }
-        for (j = 0; j < sea->n; j++)
-            add_component(m, sea->amp[j], sea->omega[j], sea->heading_deg[j], sea->phase[j],
-                          sea->k[j], sea->xre + 6 * j, sea->xim + 6 * j, t, travel, force,
-                          &elev0, elev_pts);
+        {   /* add_component inlined, the sums in registers (the hot loop of the FMU) */
+            double f0 = 0.0, f1 = 0.0, f2 = 0.0, f3 = 0.0, f4 = 0.0, f5 = 0.0, e0 = 0.0;
+            for (j = 0; j < sea->n; j++) {
+                const double *xr = sea->xre + 6 * j, *xi = sea->xim + 6 * j;
+                const double *apc = sea->pc + np * j, *aps = sea->ps + np * j;
+                double cp, sp;
+                sincos_fast(sea->omega[j] * t - sea->kc[j] * travel - sea->phase[j], &sp, &cp);
+                f0 += xr[0] * cp - xi[0] * sp;
+                f1 += xr[1] * cp - xi[1] * sp;
+                f2 += xr[2] * cp - xi[2] * sp;
+                f3 += xr[3] * cp - xi[3] * sp;
+                f4 += xr[4] * cp - xi[4] * sp;
+                f5 += xr[5] * cp - xi[5] * sp;
+                e0 += sea->amp[j] * cp;
+                for (q = 0; q < npts; q++) elev_pts[q] += apc[q] * cp + aps[q] * sp;
+            }
+            force[0] += f0; force[1] += f1; force[2] += f2;
+            force[3] += f3; force[4] += f4; force[5] += f5;
+            elev0 += e0;
+        }
     }
     for (j = 0; j < 6; j++)
         if (m->excitation_offset[j] >= 0) v[m->excitation_offset[j]] = force[j];

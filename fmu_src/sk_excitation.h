@@ -16,11 +16,13 @@ typedef struct {
     double *heading_deg;    /* (n,) mu, deg */
     double *phase;          /* (n,) eps, rad */
     double *k;              /* (n,) wave number, rad/m */
-    double *xre, *xim;      /* (n, 6) excitation per unit amplitude at cache_speed */
+    double *xre, *xim;      /* (n, 6) excitation amp * X at cache_speed (N, N.m) */
+    double *kc;             /* (n,) k cos mu, rad/m (cache) */
+    double *pc, *ps;        /* (n, npoints) amp cos, amp sin of k (x cos mu + y sin mu) */
     double cache_speed;
     int cache_valid;
-    double reg_key[3];      /* regular wave (omega, heading, speed) of the cache below */
-    double reg_k, reg_xre[6], reg_xim[6];
+    double reg_key[4];      /* regular wave (omega, heading, speed, amplitude) of the cache */
+    double reg_k, reg_kc, reg_xre[6], reg_xim[6], reg_pc[64], reg_ps[64];   /* as above */
     int reg_valid;
 } sk_sea;
 
@@ -33,7 +35,12 @@ void sk_excitation_lookup(const sk_model *m, double omega, double heading_deg, d
                           double re[6], double im[6]);
 
 /* Fill the internal inputs and wave.elevation in v at time t (s), with the ship having
- * travelled `travel` m along x since t = 0 (integral of ship.speed). */
+ * travelled `travel` m along x since t = 0 (integral of ship.speed).  The arrays kc, pc, ps
+ * must hold n and n * m->npoints values (allocated with the components). */
 void sk_sea_fill(const sk_model *m, sk_sea *sea, double t, double travel, double *v);
+
+/* sin and cos of x, to 1 ulp (absolute error <= 2.3e-16): Cody-Waite reduction by pi/2 and
+ * the fdlibm kernels for |x| < 8e5, libm beyond (deterministic, no global state). */
+void sk_sincos(double x, double *s, double *c);
 
 #endif

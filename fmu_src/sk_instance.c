@@ -95,18 +95,19 @@ static void set_starts(sk_instance *s)
     s->fill_valid = 0;
     s->sea.cache_valid = 0;
     s->sea.reg_valid = 0;
+    sk_sdirk_invalidate(&s->sdirk);
 }
 
 static void free_components(sk_sea *sea)
 {
     free(sea->amp); free(sea->omega); free(sea->heading_deg); free(sea->phase); free(sea->k);
-    free(sea->xre); free(sea->xim);
+    free(sea->xre); free(sea->xim); free(sea->kc); free(sea->pc); free(sea->ps);
     memset(sea, 0, sizeof *sea);
 }
 
-static int alloc_components(sk_sea *sea, int n)
+static int alloc_components(sk_sea *sea, int n, int npoints)
 {
-    size_t nn = (size_t)(n > 0 ? n : 1);
+    size_t nn = (size_t)(n > 0 ? n : 1), np = (size_t)(npoints > 0 ? npoints : 1);
     free_components(sea);
     sea->amp = calloc(nn, sizeof(double));
     sea->omega = calloc(nn, sizeof(double));
@@ -115,8 +116,11 @@ static int alloc_components(sk_sea *sea, int n)
     sea->k = calloc(nn, sizeof(double));
     sea->xre = calloc(6 * nn, sizeof(double));
     sea->xim = calloc(6 * nn, sizeof(double));
+    sea->kc = calloc(nn, sizeof(double));
+    sea->pc = calloc(np * nn, sizeof(double));
+    sea->ps = calloc(np * nn, sizeof(double));
     if (!sea->amp || !sea->omega || !sea->heading_deg || !sea->phase || !sea->k || !sea->xre
-        || !sea->xim) {
+        || !sea->xim || !sea->kc || !sea->pc || !sea->ps) {
         free_components(sea);
         return -1;
     }
@@ -343,7 +347,10 @@ int sk_set(sk_instance *s, const char *fn, unsigned int vr, int type, double val
     if (var->offset == m->role[SK_ROLE_SHIP_SPEED] && value != s->v[var->offset]) {
         s->travel_ref = travel_at(s, s->time);   /* speed changes: rebase the travel */
         s->travel_t = s->time;
+        sk_sdirk_invalidate(&s->sdirk);          /* the Jacobian depends on the speed */
     }
+    if (var->causality == SK_C_PARAMETER && value != s->v[var->offset])
+        sk_sdirk_invalidate(&s->sdirk);          /* ... and on the parameters */
     s->v[var->offset] = value;
     s->dirty = 1;
     s->fill_valid = 0;
@@ -360,6 +367,7 @@ int sk_enter_init(sk_instance *s, double start_time)
     s->state = SK_S_INIT;
     s->dirty = 1;
     s->fill_valid = 0;
+    sk_sdirk_invalidate(&s->sdirk);
     return SK_OK;
 }
 
@@ -378,7 +386,7 @@ static int synthesize_sea(sk_instance *s)
         return error(s, "fmiExitInitializationMode: variable 'sea.components': %d, expected 1 to %d",
                      n, SK_MAX_COMPONENTS);
 #ifdef SK_HAVE_WAVES
-    if (alloc_components(&s->sea, n))
+    if (alloc_components(&s->sea, n, s->m->npoints))
         return error(s, "fmiExitInitializationMode: out of memory for %d wave components", n);
     rc = sk_waves_synthesize((int)spectrum, hs, role(s, SK_ROLE_SEA_TP, 10.0),
                              role(s, SK_ROLE_SEA_GAMMA, 3.3),
@@ -409,6 +417,7 @@ int sk_exit_init(sk_instance *s)
     if (st != SK_OK) return st;
     s->dirty = 1;
     s->fill_valid = 0;
+    sk_sdirk_invalidate(&s->sdirk);
     st = update(s);
     if (st != SK_OK) return st;
     s->state = s->is_cs ? SK_S_STEP : SK_S_EVENT;
@@ -525,7 +534,11 @@ static size_t state_bytes(int nvalues, int ncomp)
 
 size_t sk_state_size(const sk_instance *s) { return state_bytes(s->m->nvalues, s->sea.n); }
 
-static void save_into(const sk_instance *s, char *buf)
+/* Saving or restoring a state also makes the integrator refresh its Newton matrix at the
+ * next step (sk_integrator.h: the matrix is reused across steps, so it is history, not in the
+ * state): the continuing run and a run restored from the snapshot then take identical steps,
+ * bit for bit, even when the Jacobian changes along the trajectory. */
+static void save_into(sk_instance *s, char *buf)
 {
     sk_state_header h;
     double *d = (double *)(void *)(buf + sizeof h);
@@ -538,6 +551,7 @@ static void save_into(const sk_instance *s, char *buf)
     h.time = s->time;
     h.travel_ref = s->travel_ref;
     h.travel_t = s->travel_t;
+    sk_sdirk_invalidate(&s->sdirk);
     memcpy(buf, &h, sizeof h);
     memcpy(d, s->v, (size_t)h.nvalues * sizeof(double));
     d += h.nvalues;
@@ -589,7 +603,7 @@ static int restore_bytes(sk_instance *s, const char *buf, size_t size, const cha
     d = (const double *)(const void *)(buf + sizeof h);
     if (n != s->sea.n) {
         if (n == 0) free_components(&s->sea);
-        else if (alloc_components(&s->sea, n)) return error(s, "%s: out of memory", fn);
+        else if (alloc_components(&s->sea, n, s->m->npoints)) return error(s, "%s: out of memory", fn);
     }
     memcpy(s->v, d, (size_t)h.nvalues * sizeof(double));
     d += h.nvalues;
@@ -607,6 +621,7 @@ static int restore_bytes(sk_instance *s, const char *buf, size_t size, const cha
     s->sea.reg_valid = 0;
     s->fill_valid = 0;
     s->dirty = 1;
+    sk_sdirk_invalidate(&s->sdirk);
     return SK_OK;
 }
 

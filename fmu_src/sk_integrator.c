@@ -2,11 +2,27 @@
  *     K1 = f(t + g h, x + g h K1)
  *     K2 = f(t + h,   x + (1 - g) h K1 + g h K2)
  *     x1 = x + h ((1 - g) K1 + g K2)              (stiffly accurate: x1 = stage 2 value)
- * Each stage value Y solves Y = x + h a + g h f(t_s, Y), by Newton iterations with the
- * matrix I - g h J, J = df/dx at the start of the step (re-evaluated at the current iterate
- * once if the iterations stall).  For a linear model one iteration is exact; the second
- * confirms convergence.  On convergence the stage derivative is taken from the stage
- * equation, K = (Y - base) / (g h), which saves one evaluation of f per stage. */
+ * Each stage value Y solves Y = x + h a + g h f(t_s, Y), by simplified Newton iterations
+ * with the matrix I - g h J, iterated until the corrections are below rtol of the stage
+ * terms (for a linear model one iteration is exact; the second confirms convergence).  On
+ * convergence the stage derivative is taken from the stage equation, K = (Y - base) / (g h),
+ * which saves one evaluation of f per stage.
+ *
+ * The iteration matrix (J at the start of a step) is kept across steps, as Radau5/SDIRK
+ * codes do: it is refreshed at the start of the next step when a stage needed more than
+ * newton_fast iterations, when the step size changes or after sk_sdirk_invalidate; within a
+ * stage, a stale matrix whose corrections stop contracting (ratio > 1/2) is refreshed at the
+ * current iterate at once.  Only the iteration matrix is reused: every stage is still solved
+ * to rtol, so the results are those of Newton to tolerance (and bit-identical to refreshing
+ * every step when J does not change, as for the linear model).
+ *
+ * Factorisation: the rows and columns are first ordered by increasing degree of the
+ * symmetric nonzero pattern of J (the radiation states, coupled to few others, before the
+ * rigid-body states, coupled to all: an "arrow" matrix then fills in only its dense
+ * corner), then factorised by Gaussian elimination with threshold partial pivoting (the
+ * diagonal is kept while it is >= 0.1 of the largest entry of its column), skipping zero
+ * multipliers; the factors' nonzeros are copied to compressed rows, so a solve costs
+ * nnz(L + U) instead of n^2 (wigley, 81 states: ~600 instead of 6561). */
 #include "sk_integrator.h"
 
 #include <math.h>
@@ -21,6 +37,7 @@ int sk_sdirk_init(sk_sdirk *s, int n)
     memset(s, 0, sizeof *s);
     s->n = n;
     s->newton_max = 8;
+    s->newton_fast = 3;
     s->rtol = 1e-12;
     s->J = calloc(nn * nn, sizeof(double));
     s->M = calloc(nn * nn, sizeof(double));
@@ -29,8 +46,20 @@ int sk_sdirk_init(sk_sdirk *s, int n)
     s->Y = calloc(nn, sizeof(double));
     s->r = calloc(nn, sizeof(double));
     s->z = calloc(nn, sizeof(double));
+    s->c = calloc(nn, sizeof(double));
     s->piv = calloc(nn, sizeof(int));
-    if (!s->J || !s->M || !s->k1 || !s->k2 || !s->Y || !s->r || !s->z || !s->piv) {
+    s->ord = calloc(nn, sizeof(int));
+    s->gather = calloc(nn, sizeof(int));
+    s->lp = calloc(nn + 1, sizeof(int));
+    s->up = calloc(nn + 1, sizeof(int));
+    s->li = calloc(nn * nn, sizeof(int));
+    s->ui = calloc(nn * nn, sizeof(int));
+    s->lx = calloc(nn * nn, sizeof(double));
+    s->ux = calloc(nn * nn, sizeof(double));
+    s->dinv = calloc(nn, sizeof(double));
+    if (!s->J || !s->M || !s->k1 || !s->k2 || !s->Y || !s->r || !s->z || !s->c || !s->piv
+        || !s->ord || !s->gather || !s->lp || !s->up || !s->li || !s->ui || !s->lx || !s->ux
+        || !s->dinv) {
         sk_sdirk_free(s);
         return -1;
     }
@@ -39,11 +68,15 @@ int sk_sdirk_init(sk_sdirk *s, int n)
 
 void sk_sdirk_free(sk_sdirk *s)
 {
-    free(s->J); free(s->M); free(s->k1); free(s->k2);
-    free(s->Y); free(s->r); free(s->z); free(s->piv);
-    s->J = s->M = s->k1 = s->k2 = s->Y = s->r = s->z = NULL;
-    s->piv = NULL;
+    free(s->J); free(s->M); free(s->k1); free(s->k2); free(s->Y); free(s->r); free(s->z);
+    free(s->c); free(s->piv); free(s->ord); free(s->gather); free(s->lp); free(s->up);
+    free(s->li); free(s->ui); free(s->lx); free(s->ux); free(s->dinv);
+    s->J = s->M = s->k1 = s->k2 = s->Y = s->r = s->z = s->c = s->lx = s->ux = s->dinv = NULL;
+    s->piv = s->ord = s->gather = s->lp = s->up = s->li = s->ui = NULL;
+    s->lu_valid = 0;
 }
+
+void sk_sdirk_invalidate(sk_sdirk *s) { s->lu_valid = 0; }
 
 int sk_lu_factor(int n, double *A, int *piv)
 {
@@ -83,70 +116,163 @@ void sk_lu_solve(int n, const double *LU, const int *piv, double *b)
     }
 }
 
-static int newton_matrix(sk_sdirk *s, double gh)
+/* The Newton matrix I - gh J in the degree ordering, factorised into the compressed
+ * factors (see the top of this file); -1 if singular. */
+static int factorise(sk_sdirk *s, double gh)
 {
-    int i, n = s->n;
-    for (i = 0; i < n * n; i++) s->M[i] = -gh * s->J[i];
-    for (i = 0; i < n; i++) s->M[i * n + i] += 1.0;
+    int n = s->n, i, j, k, a, b;
+    double *A = s->M;
+    int *deg = s->piv;   /* scratch until the pivots are recorded */
     s->n_lu++;
-    return sk_lu_factor(n, s->M, s->piv);
+    s->lu_valid = 0;
+    for (i = 0; i < n; i++) deg[i] = 0;
+    for (i = 0; i < n; i++)
+        for (j = i + 1; j < n; j++)
+            if (s->J[i * n + j] != 0.0 || s->J[j * n + i] != 0.0) { deg[i]++; deg[j]++; }
+    for (i = 0; i < n; i++) {          /* insertion sort by (degree, index): stable */
+        int v = i;
+        for (j = i; j > 0 && deg[s->ord[j - 1]] > deg[v]; j--) s->ord[j] = s->ord[j - 1];
+        s->ord[j] = v;
+    }
+    for (a = 0; a < n; a++)
+        for (b = 0; b < n; b++)
+            A[a * n + b] = (a == b ? 1.0 : 0.0) - gh * s->J[s->ord[a] * n + s->ord[b]];
+    for (k = 0; k < n; k++) {          /* elimination, threshold partial pivoting */
+        int p = k;
+        double amax = 0.0;
+        for (i = k; i < n; i++)
+            if (fabs(A[i * n + k]) > amax) { amax = fabs(A[i * n + k]); p = i; }
+        if (!(amax > 0.0)) return -1;
+        if (fabs(A[k * n + k]) >= 0.1 * amax) p = k;
+        s->piv[k] = p;
+        if (p != k)
+            for (j = 0; j < n; j++) {
+                double t = A[k * n + j]; A[k * n + j] = A[p * n + j]; A[p * n + j] = t;
+            }
+        for (i = k + 1; i < n; i++) {
+            double l;
+            if (A[i * n + k] == 0.0) continue;
+            l = A[i * n + k] / A[k * n + k];
+            A[i * n + k] = l;
+            for (j = k + 1; j < n; j++)
+                if (A[k * n + j] != 0.0) A[i * n + j] -= l * A[k * n + j];
+        }
+    }
+    s->lp[0] = s->up[0] = 0;
+    for (i = 0, a = 0, b = 0; i < n; i++) {   /* compressed rows of L (strict) and U */
+        for (j = 0; j < i; j++)
+            if (A[i * n + j] != 0.0) { s->li[a] = j; s->lx[a++] = A[i * n + j]; }
+        for (j = i + 1; j < n; j++)
+            if (A[i * n + j] != 0.0) { s->ui[b] = j; s->ux[b++] = A[i * n + j]; }
+        s->lp[i + 1] = a;
+        s->up[i + 1] = b;
+        s->dinv[i] = 1.0 / A[i * n + i];
+    }
+    for (k = 0; k < n; k++) s->gather[k] = s->ord[k];
+    for (k = 0; k < n; k++)
+        if (s->piv[k] != k) {
+            int t = s->gather[k]; s->gather[k] = s->gather[s->piv[k]]; s->gather[s->piv[k]] = t;
+        }
+    s->lu_gh = gh;
+    s->lu_valid = 1;
+    return 0;
 }
 
-/* Solve Y = base + gh f(ts, Y) for Y (initial guess in s->Y); K = f(ts, Y) on exit. */
-static int solve_stage(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, double ts,
-                       double gh, const double *base, double *K)
+/* c := (I - gh J)^{-1} b in the factors' ordering (b[ord[k]] of the solution is c[k]), c
+ * given on entry as the gathered right-hand side c[k] = b[gather[k]] */
+static void solve_gathered(const sk_sdirk *s, double *c)
 {
-    int n = s->n, it, i, refreshed = 0;
+    int n = s->n, i, q;
+    for (i = 0; i < n; i++) {
+        double sum = c[i];
+        for (q = s->lp[i]; q < s->lp[i + 1]; q++) sum -= s->lx[q] * c[s->li[q]];
+        c[i] = sum;
+    }
+    for (i = n - 1; i >= 0; i--) {
+        double sum = c[i];
+        for (q = s->up[i]; q < s->up[i + 1]; q++) sum -= s->ux[q] * c[s->ui[q]];
+        c[i] = sum * s->dinv[i];
+    }
+}
+
+/* J at (t, x) and the factors of I - gh J; 0, 2 (jacobian failed) or 3 (singular) */
+static int refresh_matrix(sk_sdirk *s, sk_jac_fn jac, void *ctx, double t, const double *x,
+                          double gh)
+{
+    s->lu_valid = 0;
+    if (jac(ctx, t, x, s->J)) return 2;
+    s->n_jac++;
+    if (factorise(s, gh)) return 3;
+    s->refresh = 0;
+    return 0;
+}
+
+/* Solve Y = base + gh f(ts, Y) for Y (initial guess in s->Y); K = f(ts, Y) on exit.
+ * *fresh: the matrix was evaluated in this step (may become 1 here). */
+static int solve_stage(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, double ts,
+                       double gh, const double *base, double *K, int *fresh)
+{
+    int n = s->n, it, i, k, rc, refreshed = 0;
     for (;;) {
         double emax_prev = HUGE_VAL;
         for (it = 0; it < s->newton_max; it++) {
             double emax = 0.0;
             if (rhs(ctx, ts, s->Y, K)) return 2;
             s->n_rhs++;
-            for (i = 0; i < n; i++) s->r[i] = -(s->Y[i] - base[i] - gh * K[i]);
-            sk_lu_solve(n, s->M, s->piv, s->r);
-            for (i = 0; i < n; i++) {
+            for (k = 0; k < n; k++) {    /* the residual, gathered into the factors' rows */
+                i = s->gather[k];
+                s->c[k] = -(s->Y[i] - base[i] - gh * K[i]);
+            }
+            solve_gathered(s, s->c);
+            for (k = 0; k < n; k++) {
                 /* correction relative to the size of the terms of this stage equation */
-                double scale = fabs(s->Y[i]) + fabs(base[i]) + fabs(gh * K[i]) + 1e-300;
-                double e = fabs(s->r[i]) / scale;
-                s->Y[i] += s->r[i];
+                double d = s->c[k], scale, e;
+                i = s->ord[k];
+                scale = fabs(s->Y[i]) + fabs(base[i]) + fabs(gh * K[i]) + 1e-300;
+                e = fabs(d) / scale;
+                s->Y[i] += d;
                 if (!isfinite(s->Y[i])) return 1;
                 if (e > emax) emax = e;
             }
-            /* converged: corrections below rtol, or stalled at rounding level (a linear
-             * model is solved exactly by the first iteration; later ones are rounding) */
-            if (emax <= s->rtol || (it >= 2 && emax >= 0.5 * emax_prev && emax <= 1e-7)) {
+            /* converged: corrections below rtol, or (with a matrix of this step) stalled at
+             * rounding level (a linear model is solved exactly by the first iteration) */
+            if (emax <= s->rtol
+                || (*fresh && it >= 2 && emax >= 0.5 * emax_prev && emax <= 1e-7)) {
+                if (it + 1 > s->newton_fast) s->refresh = 1;   /* slow: refresh next step */
                 for (i = 0; i < n; i++) K[i] = (s->Y[i] - base[i]) / gh;  /* no extra f */
                 return 0;
             }
+            if (!*fresh && it >= 1 && emax > 0.5 * emax_prev) break;   /* stale: refresh */
             emax_prev = emax;
         }
         if (refreshed) return 1;
         refreshed = 1;                 /* stalled: Jacobian at the current iterate */
-        if (jac(ctx, ts, s->Y, s->J)) return 2;
-        s->n_jac++;
-        if (newton_matrix(s, gh)) return 3;
+        rc = refresh_matrix(s, jac, ctx, ts, s->Y, gh);
+        if (rc) return rc;
+        *fresh = 1;
     }
 }
 
 int sk_sdirk_step(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, double t, double h,
                   double *x)
 {
-    int n = s->n, i, rc;
+    int n = s->n, i, rc, fresh = 0;
     double gh = SK_GAMMA * h;
     if (n == 0) return 0;
-    if (jac(ctx, t, x, s->J)) return 2;
-    s->n_jac++;
-    if (newton_matrix(s, gh)) return 3;
+    if (!s->lu_valid || s->refresh || s->lu_gh != gh) {
+        rc = refresh_matrix(s, jac, ctx, t, x, gh);
+        if (rc) return rc;
+        fresh = 1;
+    }
     /* stage 1: Y1 = x + g h K1 */
     memcpy(s->Y, x, (size_t)n * sizeof(double));
-    rc = solve_stage(s, rhs, jac, ctx, t + gh, gh, x, s->k1);
-    if (rc) return rc;
+    rc = solve_stage(s, rhs, jac, ctx, t + gh, gh, x, s->k1, &fresh);
+    if (rc) { s->refresh = 1; return rc; }
     /* stage 2: Y2 = x + (1-g) h K1 + g h K2 */
     for (i = 0; i < n; i++) s->z[i] = x[i] + (1.0 - SK_GAMMA) * h * s->k1[i];
     for (i = 0; i < n; i++) s->Y[i] = x[i] + h * s->k1[i];   /* explicit predictor */
-    rc = solve_stage(s, rhs, jac, ctx, t + h, gh, s->z, s->k2);
-    if (rc) return rc;
+    rc = solve_stage(s, rhs, jac, ctx, t + h, gh, s->z, s->k2, &fresh);
+    if (rc) { s->refresh = 1; return rc; }
     memcpy(x, s->Y, (size_t)n * sizeof(double));
     s->n_steps++;
     return 0;

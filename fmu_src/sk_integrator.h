@@ -1,6 +1,12 @@
 /* sk_integrator.h -- the FMU's internal integrator: 2-stage SDIRK, gamma = 1 - 1/sqrt(2)
  * (L-stable, stiffly accurate, order 2), simplified Newton iterations on the Jacobian of the
- * right-hand side, dense LU with partial pivoting.  No allocation after sk_sdirk_init. */
+ * right-hand side.  The Newton matrix I - gamma h J is factorised (LU with threshold partial
+ * pivoting, after a sparsity-preserving symmetric ordering) and its factors are kept in
+ * compressed rows, so a solve costs their nonzeros, not n^2.  The factors are reused from
+ * step to step while the step size is unchanged, nobody invalidated them (sk_sdirk_invalidate:
+ * parameters, speed, state restore) and Newton converges fast; they are refreshed at the next
+ * step when a stage needs more than `newton_fast` iterations.  No allocation after
+ * sk_sdirk_init. */
 #ifndef SK_INTEGRATOR_H
 #define SK_INTEGRATOR_H
 
@@ -11,15 +17,26 @@ typedef int (*sk_jac_fn)(void *ctx, double t, const double *x, double *J);
 
 typedef struct {
     int n;
-    double *J, *M, *k1, *k2, *Y, *r, *z;
+    double *J, *M, *k1, *k2, *Y, *r, *z, *c;
     int *piv;
     int newton_max;       /* iterations per Jacobian (default 8) */
+    int newton_fast;      /* a stage needing more iterations refreshes the matrix (default 3) */
     double rtol;          /* Newton: corrections relative to the stage terms (default 1e-12) */
+    /* the factors of the Newton matrix, in compressed rows (see sk_integrator.c) */
+    int lu_valid;         /* factors valid for gh = lu_gh */
+    int refresh;          /* refresh the matrix at the start of the next step */
+    double lu_gh;
+    int *ord, *gather;    /* (n) symmetric ordering; gather of b into the factor's rows */
+    int *lp, *li, *up, *ui;   /* row pointers (n+1) and columns of L (strict) and U (strict) */
+    double *lx, *ux, *dinv;   /* their values; 1 / diagonal of U */
     long n_steps, n_rhs, n_jac, n_lu;  /* statistics */
 } sk_sdirk;
 
 int sk_sdirk_init(sk_sdirk *s, int n);   /* 0 on success, -1 if out of memory */
 void sk_sdirk_free(sk_sdirk *s);
+/* Forget the factors: the next step evaluates the Jacobian and factorises again (call when
+ * parameters, inputs the Jacobian depends on, or the state history change). */
+void sk_sdirk_invalidate(sk_sdirk *s);
 
 /* One step t -> t + h of x (in place). Returns 0 on success, 1 if Newton did not converge
  * (x unchanged), 2 if the rhs/jacobian failed, 3 if the Newton matrix is singular. */
