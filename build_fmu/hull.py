@@ -10,9 +10,18 @@ from build_fmu.build import build_fmu
 
 MODELS = ("linear", "nonlinear", "combined")
 
+# Default of the FMU parameter model.spring.period_s (s). Strip theory gives sway and yaw no
+# restoring and, at forward speed, a destabilising Munk yaw moment (the wigley's linear model
+# has a real sway-yaw eigenvalue of +0.05 1/s at 3 m/s), so a free FMU drifts or diverges in a
+# long co-simulation. The weak spring (60 s, far below wave periods: it changes the sway/yaw
+# response at 10 s waves by about (10/60)^2 ~ 3 %) keeps it bounded; set the parameter to 0
+# in the FMU, or pass spring_period_s=0, for the free ship. The analysis tools
+# (seakeep_model.analysis) keep the spring off by default.
+FMU_SPRING_PERIOD_S = 60.0
+
 
 def model_from_hull(hull, progress: Callable[[str], None] | None = None,
-                    kind: str = "linear"):
+                    kind: str = "linear", spring_period_s: float = FMU_SPRING_PERIOD_S):
     """The SymbolicModel of a hull.
 
     kind "linear": strip theory (seakeep_model.strip.build.hydro_database), the 6-DOF Cummins
@@ -45,7 +54,7 @@ def model_from_hull(hull, progress: Callable[[str], None] | None = None,
     say(f"strip theory for {hull.name} (sections, radiation, excitation)")
     db = hydro_database(hull)
     say("fitting the radiation state space and building the CasADi model")
-    linear = build_model(db, ModelOptions.from_hull(hull))
+    linear = build_model(db, ModelOptions.from_hull(hull, spring_period_s=spring_period_s))
     if nonlinear is None:
         return linear
     from seakeep_model.motion.nonlinear import combine_with_linear
@@ -55,15 +64,17 @@ def model_from_hull(hull, progress: Callable[[str], None] | None = None,
 
 def build_from_hull(hull, out_path, fmi_version: int = 2,
                     progress: Callable[[str], None] | None = None, kind: str = "linear",
-                    **kwargs) -> Path:
+                    spring_period_s: float = FMU_SPRING_PERIOD_S, **kwargs) -> Path:
     """Build the .fmu of `hull` (built-in name such as "wigley", a hull file path, or a Hull);
-    kind "linear" or "nonlinear" (see model_from_hull); kwargs go to build_fmu."""
-    model = model_from_hull(hull, progress, kind)
+    kind "linear" or "nonlinear" (see model_from_hull); spring_period_s the default of
+    model.spring.period_s (0 = off); kwargs go to build_fmu."""
+    model = model_from_hull(hull, progress, kind, spring_period_s)
     return build_fmu(model, out_path, fmi_version, progress=progress, **kwargs)
 
 
 def build_from_hydro(hull, hydro, out_path, fmi_version: int = 2,
-                     progress: Callable[[str], None] | None = None, **kwargs) -> Path:
+                     progress: Callable[[str], None] | None = None,
+                     spring_period_s: float = FMU_SPRING_PERIOD_S, **kwargs) -> Path:
     """Build the .fmu from a panel code's database instead of strip theory.
 
     hydro: a Capytaine dataset (netCDF) or a WAMIT output set (.1/.3/.hst + mass TOML); see
@@ -82,5 +93,5 @@ def build_from_hydro(hull, hydro, out_path, fmi_version: int = 2,
     db, report = load_hydro_with_report(hydro, name=hull.name)
     say(f"imported: {report.text()}")
     say("fitting the radiation state space and building the CasADi model")
-    model = build_model(db, ModelOptions.from_hull(hull))
+    model = build_model(db, ModelOptions.from_hull(hull, spring_period_s=spring_period_s))
     return build_fmu(model, out_path, fmi_version, progress=progress, **kwargs)

@@ -29,6 +29,10 @@ def register(parser: argparse.ArgumentParser) -> None:
                              "(default); nonlinear: large-amplitude heave-pitch-roll in one "
                              "regular wave (slow to compile); combined: both, switched by "
                              "the parameter model.nonlinear")
+    parser.add_argument("--spring-period", type=float, default=None, metavar="S",
+                        help="default of model.spring.period_s, the weak surge/sway/yaw "
+                             "spring that keeps a co-simulated ship from drifting (default "
+                             "60 s; 0 = off, the free ship, unstable in yaw at speed)")
     parser.add_argument("--hydro", default=None, metavar="FILE",
                         help="take the hydrodynamics from a panel code instead of strip "
                              "theory: a Capytaine dataset (.nc) or WAMIT output (.1/.3/.hst "
@@ -39,7 +43,7 @@ def register(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from pathlib import Path
 
-    from build_fmu.hull import build_from_hull
+    from build_fmu.hull import FMU_SPRING_PERIOD_S, build_from_hull
     from seakeep_model.errors import SeakeepError
 
     if not (args.max_step > 0):
@@ -47,6 +51,9 @@ def run(args: argparse.Namespace) -> int:
     out = args.output or f"{Path(str(args.hull)).stem}.fmu"
     if not out.endswith(".fmu"):
         raise SeakeepError(f"-o {out}: the file name must end in .fmu")
+    spring = FMU_SPRING_PERIOD_S if args.spring_period is None else args.spring_period
+    if not (spring >= 0 and spring < float("inf")):
+        raise SeakeepError(f"--spring-period {args.spring_period}: must be >= 0 s")
     t0 = time.perf_counter()
 
     def progress(msg: str) -> None:
@@ -62,10 +69,10 @@ def run(args: argparse.Namespace) -> int:
         if not Path(args.hydro).exists():
             raise SeakeepError(f"--hydro {args.hydro}: no such file")
         path = build_from_hydro(args.hull, args.hydro, out, args.fmi, progress=progress,
-                                max_step=args.max_step)
+                                spring_period_s=spring, max_step=args.max_step)
     else:
         path = build_from_hull(args.hull, out, args.fmi, progress=progress, kind=args.model,
-                               max_step=args.max_step)
+                               spring_period_s=spring, max_step=args.max_step)
     progress(f"done: {path} (FMI {args.fmi}.0)")
     print(path)
     return 0
