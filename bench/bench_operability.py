@@ -1,7 +1,9 @@
 """Benchmark: a full operability sweep, serial and on a local Dask cluster, in one run.
 
     .venv/bin/python bench/bench_operability.py [--hull wigley] [--workers 2]
-                                                [--out bench_operability.json]
+                                                [--out bench_operability.json] [--quick]
+
+`run(quick)` returns the report with `ratios` for `seakeep bench` (quick: 6 cells).
 
 Sweep: the shipped 12 Tp x 12 Hs scatter diagram (north_atlantic_illustrative) x 13 headings
 (0..180 deg) x 4 speeds (Fn 0, 0.1, 0.2, 0.3) under NORDFORSK 1987 (merchant ships); 52
@@ -26,13 +28,9 @@ import time
 import numpy as np
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--hull", default="wigley")
-    parser.add_argument("--workers", type=int, default=2)
-    parser.add_argument("--out", default="bench_operability.json")
-    args = parser.parse_args()
-
+def run(quick: bool = False, hull: str = "wigley", workers: int = 2) -> dict:
+    """The sweep report (see the module docstring), with `ratios` for `seakeep bench`.
+    quick: 3 headings x 2 speeds (6 cells) instead of 13 x 4."""
     from seakeep_model.hull import load_hull
     from seakeep_model.operability import load_criteria, load_scatter
     from seakeep_model.operability.sweep import (
@@ -43,11 +41,12 @@ def main() -> None:
         run_cells_serial,
     )
 
-    hull = load_hull(args.hull)
+    hull = load_hull(hull)
     scatter = load_scatter("north_atlantic_illustrative")
     criteria = load_criteria("nordforsk_1987_merchant")
-    speeds = np.array([0.0, 0.1, 0.2, 0.3]) * math.sqrt(hull.g * hull.length)
-    headings = np.arange(0.0, 181.0, 15.0)
+    froude = [0.0, 0.2] if quick else [0.0, 0.1, 0.2, 0.3]
+    speeds = np.array(froude) * math.sqrt(hull.g * hull.length)
+    headings = np.arange(0.0, 181.0, 90.0 if quick else 15.0)
 
     t0 = time.perf_counter()
     hull, speeds, headings, omega, offsets, weights, resolved, spectra, model = prepare(
@@ -61,7 +60,7 @@ def main() -> None:
         return time.perf_counter() - t, out
 
     t0 = time.perf_counter()
-    client, cluster = local_cluster_client(args.workers)     # as `--scheduler local` does
+    client, cluster = local_cluster_client(workers)     # as `--scheduler local` does
     client.run(lambda: __import__("seakeep_model.operability.cell"))   # warm the workers
     startup = time.perf_counter() - t0
     try:   # alternate serial and Dask twice, keep the best of each (the machine is shared)
@@ -84,7 +83,7 @@ def main() -> None:
         "sweep": {"tp": len(scatter.tp), "hs": len(scatter.hs), "headings": len(headings),
                   "speeds": len(speeds), "criteria": len(criteria.criteria),
                   "omega": len(omega)},
-        "workers": args.workers, "cpu_count": os.cpu_count(),
+        "workers": workers, "cpu_count": os.cpu_count(),
         "model_s": model_s, "serial_cells_s": serial_s, "dask_cells_s": dask_s,
         "serial_s": model_s + serial_s, "dask_s": model_s + dask_s,
         "cluster_startup_s": startup,
@@ -95,8 +94,26 @@ def main() -> None:
         "operability_by_speed": serial.operability_by_speed.tolist(),
         "load_average": list(os.getloadavg()),
     }
-    print(f"operability sweep, {hull.name}: {report['cells']} cells (13 headings x 4 speeds), "
-          f"12 Tp x 12 Hs, {len(criteria.criteria)} criteria, {len(omega)} frequencies")
+    report["ratios"] = {f"serial / Dask {workers} workers, total": report["ratio_total"],
+                        f"serial / Dask {workers} workers, cells": report["ratio_cells"]}
+    report["notes"] = [f"{report['cells']} cells; results bit-identical: "
+                       f"{report['bit_identical']}; cluster start-up "
+                       f"{report['cluster_startup_s']:.2f} s not included"]
+    return report
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--hull", default="wigley")
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--out", default="bench_operability.json")
+    parser.add_argument("--quick", action="store_true", help="6 cells instead of 52")
+    args = parser.parse_args()
+    report = run(args.quick, args.hull, args.workers)
+    print(f"operability sweep, {report['hull']}: {report['cells']} cells "
+          f"({report['sweep']['headings']} headings x {report['sweep']['speeds']} speeds), "
+          f"{report['sweep']['tp']} Tp x {report['sweep']['hs']} Hs, "
+          f"{report['sweep']['criteria']} criteria, {report['sweep']['omega']} frequencies")
     rows = [("strip model (once, shared)", report["model_s"]),
             ("serial, cells (best of 2)", report["serial_cells_s"]),
             (f"dask {args.workers} workers, cells (best of 2)", report["dask_cells_s"]),

@@ -3,6 +3,9 @@
     .venv/bin/python bench/bench_strip.py [--hull wigley] [--capytaine-panels 600]
                                           [--no-capytaine] [--json]
 
+`run(quick)` returns the report with `ratios`/`goals` for `seakeep bench` (quick: one repeat,
+no Capytaine).
+
 Strip theory: 60 wave frequencies x 13 headings (0..180 deg) x 3 speeds (Fn 0, 0.15, 0.3).
 Best of 3 runs (the machine is shared). Timed separately: the 2-D section hydrodynamics
 (computed once on a frequency grid, seakeep_model.sections) and the strip integrals +
@@ -140,19 +143,16 @@ def agreement(hull, omega: np.ndarray, res) -> dict:
     }
 
 
-def main() -> int:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--hull", default="wigley")
-    p.add_argument("--capytaine-panels", type=int, default=600)
-    p.add_argument("--no-capytaine", action="store_true")
-    p.add_argument("--json", action="store_true")
-    args = p.parse_args()
-    res = strip_times(args.hull)
+def report(hull_name: str = "wigley", capytaine: bool = True, panels: int = 600,
+           repeats: int = 3) -> dict:
+    """The strip-theory timings (best of `repeats`), the 2 s goal, and the Capytaine
+    comparison when `capytaine` and it is importable."""
+    res = strip_times(hull_name, repeats)
     hull, omega = res.pop("hull_obj"), res.pop("omega")
     report = {k: v for k, v in res.items()}
     report["goal_s"] = 2.0
     report["goal_met"] = res["total_s"] < 2.0
-    if not args.no_capytaine:
+    if capytaine:
         try:
             import capytaine  # noqa: F401
         except ImportError:
@@ -161,7 +161,7 @@ def main() -> int:
             if not hull.name.startswith("wigley"):
                 report["capytaine"] = "comparison meshes the Wigley form only"
             else:
-                cap, cap_res = capytaine_time(hull, omega, args.capytaine_panels)
+                cap, cap_res = capytaine_time(hull, omega, panels)
                 report.update(cap)
                 report["median_relative_difference_vs_capytaine"] = agreement(hull, omega,
                                                                               cap_res)
@@ -169,10 +169,40 @@ def main() -> int:
                     cap["capytaine_s"] / res["zero_speed_total_s"])
                 report["ratio_capytaine_over_strip_full_table"] = (
                     cap["capytaine_s"] / res["total_s"])
+    return report
+
+
+def run(quick: bool = False) -> dict:
+    """For `seakeep bench`: the report plus `ratios` and `goals` (quick: one repeat, no
+    Capytaine)."""
+    rep = report("wigley", capytaine=not quick, repeats=1 if quick else 3)
+    ratios = {"goal 2 s / strip-theory RAO table time": rep["goal_s"] / rep["total_s"]}
+    for key, label in (("ratio_capytaine_over_strip_zero_speed",
+                        "Capytaine / strip theory, zero-speed table"),
+                       ("ratio_capytaine_over_strip_full_table",
+                        "Capytaine (zero speed) / strip theory, full table")):
+        if key in rep:
+            ratios[label] = rep[key]
+    notes = [f"{rep['n_cases']} cases (60 frequencies x 13 headings x 3 speeds), "
+             f"{rep['stations']} stations; strip-theory total {rep['total_s']:.3g} s"]
+    if isinstance(rep.get("capytaine"), str):
+        notes.append(f"Capytaine: {rep['capytaine']}")
+    return {"name": "strip", **rep, "ratios": ratios,
+            "goals": {"goal 2 s / strip-theory RAO table time": 1.0}, "notes": notes}
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--hull", default="wigley")
+    p.add_argument("--capytaine-panels", type=int, default=600)
+    p.add_argument("--no-capytaine", action="store_true")
+    p.add_argument("--json", action="store_true")
+    args = p.parse_args()
+    rep = report(args.hull, not args.no_capytaine, args.capytaine_panels)
     if args.json:
-        print(json.dumps(report, indent=2))
+        print(json.dumps(rep, indent=2))
     else:
-        for k, v in report.items():
+        for k, v in rep.items():
             print(f"{k:42s} {v:.4g}" if isinstance(v, float) else f"{k:42s} {v}")
     return 0
 
