@@ -31,6 +31,11 @@ _LOCAL = {"": "SK_L_NONE", "state": "SK_L_STATE", "derivative": "SK_L_DERIVATIVE
           "internal": "SK_L_INTERNAL"}
 
 
+def _functions(model) -> tuple[str, ...]:
+    """Names of the model functions generated as C."""
+    return tuple(dict.fromkeys(FUNCTIONS + (JACOBIANS if provides_derivatives(model) else ())))
+
+
 def c_double(x: float) -> str:
     """An exact C99 literal of x (HUGE_VAL for infinities)."""
     x = float(x)
@@ -64,6 +69,23 @@ def _expression(model, name: str, x, u, p):
     return ca.jacobian(getattr(model, base)(x, u, p), {"x": x, "u": u, "p": p}[wrt])
 
 
+# Directional derivatives are generated only where the Jacobians are cheap: the linear
+# model's ode_jac_u + out_jac_x + out_jac_u are ~1e4 instructions, the nonlinear model's
+# (instantaneous wetted sections) ~4e5, which would triple its code (7 -> 19 MB of C) and its
+# build time. Such an FMU says providesDirectionalDerivative="false".
+DERIVATIVE_INSTRUCTION_LIMIT = 60_000
+
+
+def provides_derivatives(model) -> bool:
+    """Whether the FMU of `model` gets the directional/adjoint derivatives (SX functions whose
+    Jacobians w.r.t. u and of the outputs w.r.t. x, u are below the instruction limit)."""
+    names = ("ode", "ode_jac_u", "out_jac_x", "out_jac_u")
+    funcs = [getattr(model, n, None) for n in names]
+    if any(f is None or not f.is_a("SXFunction") for f in funcs):
+        return False
+    return sum(f.n_instructions() for f in funcs[1:]) <= DERIVATIVE_INSTRUCTION_LIMIT
+
+
 def generate_casadi(model, directory: Path) -> None:
     """skm_casadi.c/.h with skm_ode, skm_out and the Jacobians skm_ode_jac_x/u/p,
     skm_out_jac_x/u/p (dense outputs). SX functions are re-built with common-subexpression
@@ -72,7 +94,7 @@ def generate_casadi(model, directory: Path) -> None:
     gen = ca.CodeGenerator("skm_casadi.c", {"with_header": True, "prefix": PREFIX,
                                             "with_export": False, "casadi_int": "long long int",
                                             "casadi_real": "double"})
-    for name in dict.fromkeys(FUNCTIONS + JACOBIANS):
+    for name in _functions(model):
         f = model.ode if name.startswith("ode") else model.out
         sym = ca.SX if f.is_a("SXFunction") else ca.MX
         x, u, p = (sym.sym(n, f.size1_in(i)) for i, n in enumerate("xup"))
@@ -135,7 +157,7 @@ def generate_model_data(model, table: VariableTable, model_name: str, token: str
     lines.append(_array("SPEED", speed))
     lines.append(_array("EXC_RE", rao.real.ravel()))
     lines.append(_array("EXC_IM", rao.imag.ravel()))
-    for name in dict.fromkeys(FUNCTIONS + JACOBIANS):
+    for name in _functions(model):
         lines.append(f"static const long long *{name}_sp(long long i) "
                      f"{{ return {PREFIX}{name}_sparsity_out(i); }}")
     roles = ", ".join(str(table.roles.get(r, -1)) for r in ROLES)
@@ -155,6 +177,9 @@ const sk_model SK_MODEL = {{
     {{{PREFIX}out, {PREFIX}out_work, out_sp}}
 }};
 """)
-    blocks = ",\n    ".join(f"{{{PREFIX}{n}, {PREFIX}{n}_work, {n}_sp}}" for n in JACOBIANS)
+    if provides_derivatives(model):
+        blocks = ",\n    ".join(f"{{{PREFIX}{n}, {PREFIX}{n}_work, {n}_sp}}" for n in JACOBIANS)
+    else:   # NULL functions: sk_derivatives.c reports "not provided"
+        blocks = ", ".join("{0, 0, 0}" for _ in JACOBIANS)
     lines.append(f"const sk_jacobians SK_JACOBIANS = {{\n    {blocks}\n}};\n")
     return "\n".join(lines)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
+from build_fmu.codegen import provides_derivatives
 from build_fmu.units import BASE, parse_unit
 from build_fmu.variables import FmuVariable, VariableTable
 
@@ -118,7 +119,8 @@ def model_description_fmi2(model, table: VariableTable, model_name: str, identif
                       guid=token, description=description, generationTool=GENERATION_TOOL,
                       variableNamingConvention="structured", numberOfEventIndicators="0")
     common = {"modelIdentifier": identifier, "canGetAndSetFMUstate": "true",
-              "canSerializeFMUstate": "true", "providesDirectionalDerivative": "true",
+              "canSerializeFMUstate": "true",
+              "providesDirectionalDerivative": "true" if provides_derivatives(model) else "false",
               "canNotUseMemoryManagementFunctions": "true"}
     me = ET.SubElement(root, "ModelExchange", dict(common, completedIntegratorStepNotNeeded="true"))
     cs = ET.SubElement(root, "CoSimulation", dict(
@@ -189,9 +191,11 @@ def model_description_fmi3(model, table: VariableTable, model_name: str, identif
     root = ET.Element("fmiModelDescription", fmiVersion="3.0", modelName=model_name,
                       instantiationToken=token, description=description,
                       generationTool=GENERATION_TOOL, variableNamingConvention="structured")
+    derivatives = "true" if provides_derivatives(model) else "false"
     common = {"modelIdentifier": identifier, "canGetAndSetFMUState": "true",
-              "canSerializeFMUState": "true", "providesDirectionalDerivatives": "true",
-              "providesAdjointDerivatives": "true"}
+              "canSerializeFMUState": "true",
+              "providesDirectionalDerivatives": derivatives,
+              "providesAdjointDerivatives": derivatives}
     ET.SubElement(root, "ModelExchange", dict(common, needsCompletedIntegratorStep="false"))
     ET.SubElement(root, "CoSimulation", dict(
         common, canHandleVariableCommunicationStepSize="true", hasEventMode="false",

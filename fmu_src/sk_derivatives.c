@@ -148,6 +148,11 @@ int sk_partial_derivatives(sk_instance *s, const sk_jacobians *jac, const char *
         sk_log(s, SK_ERROR, "logStatusError", "%s: NULL array argument", fn);
         return sk_fail(s, SK_ERROR);
     }
+    if (!jac->ode_x.eval) {
+        sk_log(s, SK_ERROR, "logStatusError", "%s: not provided by this FMU (its model's "
+               "Jacobians are too large to generate; providesDirectionalDerivative=false)", fn);
+        return sk_fail(s, SK_ERROR);
+    }
     if (adjoint) { for (ik = 0; ik < nknown; ik++) sens[ik] = 0.0; }
     else { for (iu = 0; iu < nunknown; iu++) sens[iu] = 0.0; }
     if (nunknown == 0 || nknown == 0) return SK_OK;

@@ -16,7 +16,8 @@
  * Directional: sensitivity = G seed (length nUnknowns).  Adjoint: sensitivity = G^T seed
  * (length nKnowns).  Knowns allowed: states (Model Exchange only), the FMU's inputs, tunable
  * parameters of the model; unknowns: der(<state>) (Model Exchange only) and outputs.  Anything
- * else is an Error naming the variable.
+ * else is an Error naming the variable.  A model whose Jacobians are too large to generate
+ * (build_fmu.codegen.provides_derivatives) has NULL functions here: every call is an Error.
  */
 #ifndef SK_DERIVATIVES_H
 #define SK_DERIVATIVES_H

@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import ctypes
 import shutil
+import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -266,6 +268,30 @@ def test_model_structure_dependencies_agree_with_the_jacobian(built):
                         "wave.heading"}
     assert set().union(*extra.values()) <= structural_zeros
     assert extra["load.moment.k"] == {"fin.angle", "rudder.angle"}
+
+
+def test_declared_in_the_model_description(built):
+    md2 = built[2][0]
+    assert md2.modelExchange.providesDirectionalDerivative
+    assert md2.coSimulation.providesDirectionalDerivative
+    # FMPy 0.3 reads FMI 3's attribute under its FMI 2 name: read the XML itself
+    root = ET.parse(Path(built[3][1]) / "modelDescription.xml").getroot()
+    for kind in ("ModelExchange", "CoSimulation"):
+        el = root.find(kind)
+        assert el.get("providesDirectionalDerivatives") == "true"
+        assert el.get("providesAdjointDerivatives") == "true"
+
+
+def test_large_models_do_not_get_derivatives(monkeypatch):
+    """Above the instruction limit (the nonlinear model: ~4e5) the Jacobians are not generated
+    and the FMU says so."""
+    from test_fmu_shared import synthetic_model
+
+    import build_fmu.codegen as codegen
+
+    assert codegen.provides_derivatives(synthetic_model())
+    monkeypatch.setattr(codegen, "DERIVATIVE_INSTRUCTION_LIMIT", 100)
+    assert not codegen.provides_derivatives(synthetic_model())
 
 
 @pytest.mark.parametrize("case", ["fixed parameter", "state as unknown", "no such vr"])
