@@ -190,8 +190,8 @@ def test_model_without_spring_has_the_rao_as_transfer_function(ship):
     """Frequency domain, every table node 0.4-1.6 rad/s, U = 0 and Fn 0.2 without the spring:
     the model's (i w_e I - J)^-1 J_u X equals the RAO to 1.5 % wherever the RAO is at least
     10 % of its maximum over the band (near a zero of the RAO the relative error means
-    nothing); measured <= 0.8 % (pitch), <= 0.4 % for the others, after the fix (was 9-13 %
-    in sway and roll at the roll resonance)."""
+    nothing); measured 0.9 % pitch, 0.7 % heave (both at Fn 0.2), 0.5 % sway, 0.4 % roll,
+    0.1 % yaw, after the fix (it was 9-13 % in sway and roll at the roll resonance)."""
     db, model, strip = ship
     nodes = db.omega[(db.omega >= 0.4 - 1e-9) & (db.omega <= 1.6 + 1e-9)]
     worst = dict.fromkeys(DOFS, 0.0)
