@@ -176,11 +176,10 @@ def simulate_osp(fmu_path: Path, d: Design | None, duration: float) -> Run:
     override manipulator sets fin.angle, the execution is stepped one step at a time."""
     from fmpy import read_model_description
     from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimManipulator import CosimManipulator
     from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimSlave import CosimLocalSlave
-
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 
     log_output_level(CosimLogLevel.ERROR)
     md = read_model_description(str(fmu_path))

@@ -41,11 +41,11 @@ def setup():
         fmu = ex.build(hm, Path(tmp))
         runs = {"free": ex.simulate_fmpy(fmu, None, 300.0),
                 "fins": ex.simulate_fmpy(fmu, design, 300.0)}
-    return ex, design, runs
+        yield ex, design, runs, fmu   # the FMU lives until the module's tests are done
 
 
 def test_design_on_the_linear_model(setup):
-    ex, d, _ = setup
+    ex, d, _, _ = setup
     assert hm_nominal_fins_used(d)
     # the lightly damped roll mode (potential damping only: a few per cent of critical)
     assert d.open_loop_zeta < 0.1
@@ -64,7 +64,7 @@ def hm_nominal_fins_used(d) -> bool:
 
 
 def test_fins_at_least_halve_the_significant_roll(setup):
-    ex, d, runs = setup
+    ex, d, runs, _ = setup
     free, fins = (ex.statistics(runs[k], d) for k in ("free", "fins"))
     # the sea excites roll near resonance: several degrees without fins
     assert free["roll_significant_deg"] > 3.0
@@ -72,8 +72,22 @@ def test_fins_at_least_halve_the_significant_roll(setup):
 
 
 def test_fin_angle_within_its_limits(setup):
-    _, d, runs = setup
+    _, d, runs, _ = setup
     fin = runs["fins"].fin
     assert np.max(np.abs(fin)) <= d.max_angle
     # the fins work: not idle, not saturated most of the time
     assert 0.2 * d.max_angle < np.sqrt(np.mean(fin**2)) < d.max_angle
+
+
+def test_open_simulation_platform_runs_the_same_loop(setup):
+    """The same controller stepping a libcosim execution (observer + override manipulator)
+    gives the FMPy loop's trajectory: the first OSP step runs with the fins at 0, which is
+    what the FMPy loop commands from the calm start (roll 0), then both set fin.angle from the
+    outputs at each communication point before the next step."""
+    pytest.importorskip("libcosimpy")
+    ex, d, runs, fmu = setup
+    osp = ex.simulate_osp(fmu, d, 60.0)
+    n = len(osp.t)
+    fmpy_roll = runs["fins"].roll[1:n + 1]     # the FMPy run at t = 0.1, 0.2, ... s
+    # same binary, same inputs: equal to round-off
+    np.testing.assert_allclose(osp.roll, fmpy_roll, rtol=0, atol=1e-12)
