@@ -161,6 +161,54 @@ static void component_terms(const sk_model *m, int npoints, double a, double mu_
     *kc = k * cmu;
 }
 
+void sk_sea_announce_step(sk_sea *sea, double t1, double x1, double t2, double x2, double dt,
+                          double speed)
+{
+    sea->an_t1 = t1; sea->an_x1 = x1; sea->an_t2 = t2; sea->an_x2 = x2;
+    sea->an_dt = dt; sea->an_speed = speed;
+    sea->an_valid = 1;
+}
+
+/* cos, sin of psi_j = w_j t - kc_j travel - eps_j for every component: kept from an earlier
+ * fill at this (t, travel), or by rotation from those of the announced t2, or directly */
+static void phasors(sk_sea *sea, double t, double travel, const double **cv, const double **sv)
+{
+    int j, n = sea->n;
+    if (sea->ph_valid && t == sea->ph_t && travel == sea->ph_x) {
+        *cv = sea->cq; *sv = sea->sq;
+        return;
+    }
+    if (sea->an_valid && t == sea->an_t1 && travel == sea->an_x1) {
+        double t2 = sea->an_t2, x2 = sea->an_x2;
+        if (!sea->rot_valid || sea->rot_dt != sea->an_dt || sea->rot_speed != sea->an_speed) {
+            for (j = 0; j < n; j++)   /* psi(t2) - psi(t1) = (w - kc U) dt */
+                sincos_fast((sea->omega[j] - sea->kc[j] * sea->an_speed) * sea->an_dt,
+                            &sea->rs[j], &sea->rc[j]);
+            sea->rot_dt = sea->an_dt;
+            sea->rot_speed = sea->an_speed;
+            sea->rot_valid = 1;
+        }
+        for (j = 0; j < n; j++) {
+            double c2, s2;
+            sincos_fast(sea->omega[j] * t2 - sea->kc[j] * x2 - sea->phase[j], &s2, &c2);
+            sea->cq[j] = c2;
+            sea->sq[j] = s2;
+            sea->cw[j] = c2 * sea->rc[j] + s2 * sea->rs[j];   /* cos(psi2 - d) */
+            sea->sw[j] = s2 * sea->rc[j] - c2 * sea->rs[j];   /* sin(psi2 - d) */
+        }
+        sea->ph_t = t2;
+        sea->ph_x = x2;
+        sea->ph_valid = 1;
+        sea->an_valid = 0;
+        *cv = sea->cw; *sv = sea->sw;
+        return;
+    }
+    for (j = 0; j < n; j++)
+        sincos_fast(sea->omega[j] * t - sea->kc[j] * travel - sea->phase[j], &sea->sw[j],
+                    &sea->cw[j]);
+    *cv = sea->cw; *sv = sea->sw;
+}
+
 void sk_sea_fill(const sk_model *m, sk_sea *sea, double t, double travel, double *v)
 {
     double force[6] = {0, 0, 0, 0, 0, 0}, elev0 = 0.0;
@@ -204,11 +252,12 @@ void sk_sea_fill(const sk_model *m, sk_sea *sea, double t, double travel, double
         }
         {   /* add_component inlined, the sums in registers (the hot loop of the FMU) */
             double f0 = 0.0, f1 = 0.0, f2 = 0.0, f3 = 0.0, f4 = 0.0, f5 = 0.0, e0 = 0.0;
+            const double *cv, *sv;
+            phasors(sea, t, travel, &cv, &sv);
             for (j = 0; j < sea->n; j++) {
                 const double *xr = sea->xre + 6 * j, *xi = sea->xim + 6 * j;
                 const double *apc = sea->pc + np * j, *aps = sea->ps + np * j;
-                double cp, sp;
-                sincos_fast(sea->omega[j] * t - sea->kc[j] * travel - sea->phase[j], &sp, &cp);
+                double cp = cv[j], sp = sv[j];
                 f0 += xr[0] * cp - xi[0] * sp;
                 f1 += xr[1] * cp - xi[1] * sp;
                 f2 += xr[2] * cp - xi[2] * sp;

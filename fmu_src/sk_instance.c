@@ -95,6 +95,7 @@ static void set_starts(sk_instance *s)
     s->fill_valid = 0;
     s->sea.cache_valid = 0;
     s->sea.reg_valid = 0;
+    s->sea.ph_valid = s->sea.rot_valid = s->sea.an_valid = 0;
     sk_sdirk_invalidate(&s->sdirk);
 }
 
@@ -102,6 +103,7 @@ static void free_components(sk_sea *sea)
 {
     free(sea->amp); free(sea->omega); free(sea->heading_deg); free(sea->phase); free(sea->k);
     free(sea->xre); free(sea->xim); free(sea->kc); free(sea->pc); free(sea->ps);
+    free(sea->cq); free(sea->sq); free(sea->cw); free(sea->sw); free(sea->rc); free(sea->rs);
     memset(sea, 0, sizeof *sea);
 }
 
@@ -119,8 +121,15 @@ static int alloc_components(sk_sea *sea, int n, int npoints)
     sea->kc = calloc(nn, sizeof(double));
     sea->pc = calloc(np * nn, sizeof(double));
     sea->ps = calloc(np * nn, sizeof(double));
+    sea->cq = calloc(nn, sizeof(double));
+    sea->sq = calloc(nn, sizeof(double));
+    sea->cw = calloc(nn, sizeof(double));
+    sea->sw = calloc(nn, sizeof(double));
+    sea->rc = calloc(nn, sizeof(double));
+    sea->rs = calloc(nn, sizeof(double));
     if (!sea->amp || !sea->omega || !sea->heading_deg || !sea->phase || !sea->k || !sea->xre
-        || !sea->xim || !sea->kc || !sea->pc || !sea->ps) {
+        || !sea->xim || !sea->kc || !sea->pc || !sea->ps || !sea->cq || !sea->sq || !sea->cw
+        || !sea->sw || !sea->rc || !sea->rs) {
         free_components(sea);
         return -1;
     }
@@ -502,7 +511,13 @@ int sk_do_step(sk_instance *s, double t, double h)
     memcpy(x0, s->v + OFF_X(m), (size_t)m->nx * sizeof(double));
     tt = s->time;
     for (i = 0; i < n; i++) {
-        double ti = tt + (double)i * sub;
+        double ti = tt + (double)i * sub, ts[2];
+        if (s->sea.n > 0) {      /* the wave runtime may share work between the two stages */
+            sk_sdirk_stage_times(ti, sub, ts);
+            sk_sea_announce_step(&s->sea, ts[0], travel_at(s, ts[0]), ts[1],
+                                 travel_at(s, ts[1]), sk_sdirk_stage_interval(sub),
+                                 role(s, SK_ROLE_SHIP_SPEED, 0.0));
+        }
         rc = sk_sdirk_step(&s->sdirk, rhs_cb, jac_cb, s, ti, sub, s->v + OFF_X(m));
         if (rc) {
             memcpy(s->v + OFF_X(m), x0, (size_t)m->nx * sizeof(double));
@@ -619,6 +634,7 @@ static int restore_bytes(sk_instance *s, const char *buf, size_t size, const cha
     s->travel_t = h.travel_t;
     s->sea.cache_valid = 0;
     s->sea.reg_valid = 0;
+    s->sea.ph_valid = s->sea.rot_valid = s->sea.an_valid = 0;
     s->fill_valid = 0;
     s->dirty = 1;
     sk_sdirk_invalidate(&s->sdirk);

@@ -253,6 +253,14 @@ static int solve_stage(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, dou
     }
 }
 
+void sk_sdirk_stage_times(double t, double h, double ts[2])
+{
+    ts[0] = t + SK_GAMMA * h;
+    ts[1] = t + h;
+}
+
+double sk_sdirk_stage_interval(double h) { return (1.0 - SK_GAMMA) * h; }
+
 int sk_sdirk_step(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, double t, double h,
                   double *x)
 {
@@ -266,7 +274,7 @@ int sk_sdirk_step(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, double t
     }
     /* stage 1: Y1 = x + g h K1 */
     memcpy(s->Y, x, (size_t)n * sizeof(double));
-    rc = solve_stage(s, rhs, jac, ctx, t + gh, gh, x, s->k1, &fresh);
+    rc = solve_stage(s, rhs, jac, ctx, t + gh, gh, x, s->k1, &fresh);   /* = ts[0] */
     if (rc) { s->refresh = 1; return rc; }
     /* stage 2: Y2 = x + (1-g) h K1 + g h K2 */
     for (i = 0; i < n; i++) s->z[i] = x[i] + (1.0 - SK_GAMMA) * h * s->k1[i];

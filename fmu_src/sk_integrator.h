@@ -43,6 +43,11 @@ void sk_sdirk_invalidate(sk_sdirk *s);
 int sk_sdirk_step(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, double t, double h,
                   double *x);
 
+/* The stage times of a step t -> t + h as sk_sdirk_step computes them (ts[0] = t + gamma h,
+ * ts[1] = t + h), and the nominal interval between them, (1 - gamma) h. */
+void sk_sdirk_stage_times(double t, double h, double ts[2]);
+double sk_sdirk_stage_interval(double h);
+
 /* LU with partial pivoting of the row-major n x n matrix A, in place; -1 if singular. */
 int sk_lu_factor(int n, double *A, int *piv);
 /* Solve LU x = b in place (b -> x) with the factors from sk_lu_factor. */

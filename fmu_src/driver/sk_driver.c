@@ -3,7 +3,10 @@
  * benchmark.  Usage:
  *     sk_driver check                         exercise the API, exit 0 when all checks pass
  *     sk_driver bench STOP STEP COMPONENTS    irregular JONSWAP sea Hs 4 m, Tp 10 s; prints
- *                                             the wall time and the final heave
+ *                                             the CPU time of the steps and the heave RMS
+ *     sk_driver bench-regular STOP STEP AMPLITUDE OMEGA HEADING
+ *                                             the same in one regular wave (models without
+ *                                             the sea.* parameters, e.g. the nonlinear one)
  */
 #include <math.h>
 #include <stdio.h>
@@ -185,11 +188,33 @@ static int bench(double stop, double step, int components)
     return 0;
 }
 
+static int bench_regular(double stop, double step, double amp, double omega, double heading)
+{
+    fmi2Component c = start("bench", amp, omega, heading);
+    fmi2ValueReference heave = vr_of("motion.heave");
+    fmi2Real y = 0.0, sum2 = 0.0;
+    clock_t t0 = clock();
+    long i, n = (long)floor(stop / step + 0.5);
+    for (i = 0; i < n; i++) {
+        if (fmi2DoStep(c, (double)i * step, step, fmi2True) != fmi2OK) return 2;
+        fmi2GetReal(c, &heave, 1, &y);
+        sum2 += y * y;
+    }
+    printf("wall_s %.6f steps %ld heave_rms %.17g\n", (double)(clock() - t0) / CLOCKS_PER_SEC,
+           n, sqrt(sum2 / (double)n));
+    fmi2FreeInstance(c);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     if (argc >= 2 && strcmp(argv[1], "check") == 0) return check();
     if (argc >= 5 && strcmp(argv[1], "bench") == 0)
         return bench(atof(argv[2]), atof(argv[3]), atoi(argv[4]));
-    fprintf(stderr, "usage: sk_driver check | bench STOP STEP COMPONENTS\n");
+    if (argc >= 7 && strcmp(argv[1], "bench-regular") == 0)
+        return bench_regular(atof(argv[2]), atof(argv[3]), atof(argv[4]), atof(argv[5]),
+                             atof(argv[6]));
+    fprintf(stderr, "usage: sk_driver check | bench STOP STEP COMPONENTS | bench-regular STOP "
+            "STEP AMPLITUDE OMEGA HEADING\n");
     return 2;
 }
