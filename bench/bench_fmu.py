@@ -23,8 +23,14 @@ measure independent of the machine's load.
 Goals (issue "The seakeeping FMU"): C driver >= 20 000 x real time; >= 100 x faster than
 scipy's solve_ivp on the same model.
 
+Also (not with --quick or --no-nonlinear): the nonlinear wigley FMU (large-amplitude
+heave-pitch-roll, seakeep_model.motion.nonlinear; its generated C takes ~2 minutes to compile)
+through the same driver in one regular wave (amplitude 2 m, omega 0.6 rad/s, head seas; the
+model takes no irregular sea), 300 s at 0.05 s: x real time (goal of the issue: >= 2000 x,
+stated there for 50 components).
+
     .venv/bin/python bench/bench_fmu.py [--quick] [--duration 10800] [--components 100]
-                                        [--model wigley|synthetic] [--json]
+                                        [--model wigley|synthetic] [--no-nonlinear] [--json]
 
 `run(quick)` returns the report as a dict (used by `seakeep bench`).  --quick: the synthetic
 model (no strip theory), 120 s of sea, Python windows of 30 s and 10 s: a smoke run.
@@ -50,6 +56,9 @@ SEA = dict(spectrum="jonswap", hs=4.0, tp=10.0, gamma=3.3, direction_deg=150.0, 
 REALTIME_GOAL = 20000.0   # x real time, C driver
 SCIPY_GOAL = 100.0        # scipy solve_ivp time / C driver time
 CALLGRIND_SEA_S = 60.0
+NONLINEAR_GOAL = 2000.0   # x real time, nonlinear FMU
+NONLINEAR_WAVE = (2.0, 0.6, 180.0)   # amplitude m, omega rad/s, heading deg
+NONLINEAR_SEA_S = 300.0
 
 
 def _model(kind: str):
@@ -102,6 +111,29 @@ def callgrind_instructions(exe: Path, step: float, components: int, tmp: Path) -
     return float(refs[-1].split()[-1].replace(",", "")) / round(CALLGRIND_SEA_S / step)
 
 
+def nonlinear_run(step: float, tmp: Path) -> dict:
+    """The nonlinear wigley FMU through the C driver in one regular wave."""
+    from build_fmu import build_fmu
+    from build_fmu.hull import model_from_hull
+
+    sym = model_from_hull("wigley", kind="nonlinear")
+    t0 = time.perf_counter()
+    fmu = build_fmu(sym, tmp / "nonlinear.fmu", 2, osp_beside=False, max_step=step)
+    build_s = time.perf_counter() - t0
+    d = tmp / "nl"
+    d.mkdir()
+    exe = compile_driver(fmu, d)
+    amp, omega, heading = NONLINEAR_WAVE
+    proc = subprocess.run([str(exe), "bench-regular", repr(NONLINEAR_SEA_S), repr(step),
+                           repr(amp), repr(omega), repr(heading)], check=True,
+                          capture_output=True, text=True)
+    words = proc.stdout.split()
+    cpu = float(words[words.index("wall_s") + 1])
+    return {"states": sym.nx, "sea_s": NONLINEAR_SEA_S, "wave": NONLINEAR_WAVE,
+            "build_s": build_s, "cpu_s": cpu, "realtime_factor": NONLINEAR_SEA_S / cpu,
+            "heave_rms_m": float(words[-1])}
+
+
 def _timed(fn):
     c0, w0 = time.process_time(), time.perf_counter()
     out = fn()
@@ -110,7 +142,8 @@ def _timed(fn):
 
 def run(quick: bool = False, *, model: str | None = None, duration: float | None = None,
         step: float = 0.05, components: int = 100, python_window: float | None = None,
-        scipy_window: float | None = None, repeats: int = 3) -> dict:
+        scipy_window: float | None = None, repeats: int = 3,
+        nonlinear: bool | None = None) -> dict:
     """The benchmark report (see the module docstring): scenario, one row per runner with CPU
     and wall seconds (scaled to the whole duration where a window was run), real-time
     factors, ratios to the C driver, heave RMS, callgrind instructions per step, goals."""
@@ -121,6 +154,7 @@ def run(quick: bool = False, *, model: str | None = None, duration: float | None
     from seakeep_model.waves import synthesize_components
 
     model = model or ("synthetic" if quick else "wigley")
+    nonlinear = (not quick) if nonlinear is None else nonlinear
     duration = duration or (120.0 if quick else 10800.0)
     python_window = min(duration, python_window or (30.0 if quick else 1800.0))
     scipy_window = min(duration, scipy_window or (10.0 if quick else 600.0))
@@ -154,6 +188,7 @@ def run(quick: bool = False, *, model: str | None = None, duration: float | None
             output=["motion.heave"]))
         row("FMPy simulate_fmu (CS)", cpu, wall, duration,
             float(np.sqrt(np.mean(res["motion.heave"][1:] ** 2))))
+        nl = nonlinear_run(step, tmp) if nonlinear else None
 
     comps = synthesize_components(**SEA, n=components)
     for method, window, label in (("sdirk2", python_window, "Python simulate, SDIRK2"),
@@ -167,6 +202,16 @@ def run(quick: bool = False, *, model: str | None = None, duration: float | None
         r["ratio_to_c"] = r["cpu_s"] / c_cpu
     by = {r["run"]: r for r in rows}
     scipy_ratio = by["scipy solve_ivp Radau rtol 1e-6"]["ratio_to_c"]
+    ratios = {
+        "C driver, x real time": rows[0]["realtime_factor"],
+        "FMPy / C driver (CPU time)": by["FMPy simulate_fmu (CS)"]["ratio_to_c"],
+        "Python SDIRK2 / C driver": by["Python simulate, SDIRK2"]["ratio_to_c"],
+        "scipy Radau / C driver": scipy_ratio,
+    }
+    goals = {"C driver, x real time": REALTIME_GOAL, "scipy Radau / C driver": SCIPY_GOAL}
+    if nl:
+        ratios["nonlinear FMU (regular wave), x real time"] = nl["realtime_factor"]
+        goals["nonlinear FMU (regular wave), x real time"] = NONLINEAR_GOAL
     return {
         "name": "fmu",
         "scenario": {"model": model, "states": sym.nx, "duration_s": duration, "step_s": step,
@@ -175,14 +220,9 @@ def run(quick: bool = False, *, model: str | None = None, duration: float | None
                      "scipy_window_s": scipy_window, "quick": quick},
         "runs": rows,
         "callgrind_instructions_per_step": instructions,
-        "ratios": {
-            "C driver, x real time": rows[0]["realtime_factor"],
-            "FMPy / C driver (CPU time)": by["FMPy simulate_fmu (CS)"]["ratio_to_c"],
-            "Python SDIRK2 / C driver": by["Python simulate, SDIRK2"]["ratio_to_c"],
-            "scipy Radau / C driver": scipy_ratio,
-        },
-        "goals": {"C driver, x real time": REALTIME_GOAL,
-                  "scipy Radau / C driver": SCIPY_GOAL},
+        "nonlinear": nl,
+        "ratios": ratios,
+        "goals": goals,
         "notes": [f"Python SDIRK2 timed over {python_window:g} s, scipy Radau over "
                   f"{scipy_window:g} s, both scaled linearly to {duration:g} s"
                   if python_window < duration or scipy_window < duration else
@@ -206,6 +246,10 @@ def print_report(rep: dict) -> None:
     if rep["callgrind_instructions_per_step"]:
         print(f"callgrind: {rep['callgrind_instructions_per_step']:,.0f} instructions per step "
               f"(C driver, {CALLGRIND_SEA_S:g} s of sea)")
+    if rep["nonlinear"]:
+        nl = rep["nonlinear"]
+        print(f"nonlinear wigley FMU, {nl['states']} states, regular wave {nl['wave']}: "
+              f"{nl['sea_s']:g} s in {nl['cpu_s']:.2f} s CPU (build {nl['build_s']:.0f} s)")
     for k, goal in rep["goals"].items():
         v = rep["ratios"][k]
         print(f"goal {k} >= {goal:g}: {v:,.0f} -> {'met' if v >= goal else 'NOT met'}")
@@ -220,11 +264,12 @@ def main() -> int:
     ap.add_argument("--components", type=int, default=100)
     ap.add_argument("--python-window", type=float, default=None, help="s (default 1800)")
     ap.add_argument("--scipy-window", type=float, default=None, help="s (default 600)")
+    ap.add_argument("--no-nonlinear", action="store_true", help="skip the nonlinear FMU")
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args()
     rep = run(a.quick, model=a.model, duration=a.duration, step=a.step,
               components=a.components, python_window=a.python_window,
-              scipy_window=a.scipy_window)
+              scipy_window=a.scipy_window, nonlinear=False if a.no_nonlinear else None)
     if a.json:
         print(json.dumps(rep, indent=2, default=float))
     else:

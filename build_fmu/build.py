@@ -91,7 +91,7 @@ SI units (degrees only for headings).</p>
 interpolated in frequency, heading and speed. Co-Simulation steps with a 2-stage SDIRK
 (gamma = 1 - 1/sqrt(2): L-stable, order 2), simplified Newton iterations to 1e-12 of the
 stage terms on the matrix I - gamma h J (the exact Jacobian, sparse-ordered LU), reused from
-step to step while Newton converges in at most 3 iterations and refreshed when it slows, when
+step to step while Newton converges in at most 4 iterations and refreshed when it slows, when
 ship.speed or a parameter changes and when a state is saved or restored; substeps of at most
 <code>solver.max_step</code>. Irregular seas (parameters
 sea.*) are synthesised at initialisation from the seed; the regular-wave inputs add one

@@ -37,7 +37,7 @@ int sk_sdirk_init(sk_sdirk *s, int n)
     memset(s, 0, sizeof *s);
     s->n = n;
     s->newton_max = 8;
-    s->newton_fast = 3;
+    s->newton_fast = 4;
     s->rtol = 1e-12;
     s->J = calloc(nn * nn, sizeof(double));
     s->M = calloc(nn * nn, sizeof(double));
