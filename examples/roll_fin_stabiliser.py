@@ -22,9 +22,11 @@ driving the FMI 2 Co-Simulation FMU through FMPy's low-level API (fin.angle set 
 CONTROL_PERIOD from the measured velocity.roll and motion.roll, clipped at the fin limit),
 the same seed with fins and without. Reported: significant roll amplitude 2 sigma (and the
 double amplitude 4 sigma), the fin angle's statistics and the share of time at the limit, a
-PNG. If libcosimpy is installed the same loop runs in the Open Simulation Platform (libcosim)
-too: the controller reads the FMU through a last-value observer and writes fin.angle through
-an override manipulator, stepping the execution one step at a time.
+PNG, beside the linear prediction of the significant roll in the same wave components
+(open and closed loop, no saturation). If libcosimpy is installed the same loop runs in the
+Open Simulation Platform (libcosim) too: the controller reads the FMU through a last-value
+observer and writes fin.angle through an override manipulator, stepping the execution one
+step at a time.
 
 Run:  .venv/bin/python examples/roll_fin_stabiliser.py [--minutes 20] [--out out/]
 """
@@ -78,6 +80,39 @@ def linear_model(hm):
     return linearize(hm.model, point)
 
 
+def closed_loop(lin, k_p: float, k_phi: float):
+    """The LinearModel with fin.angle = -(k_p p + k_phi phi) closed on the full model (p and
+    phi are states, so the measurement has no feed-through; no saturation)."""
+    sys = lin.sys
+    k_row = np.array([[k_p, k_phi]])
+    c_meas = sys.C[[lin.output_index("velocity.roll"), lin.output_index("motion.roll")], :]
+    b_fin = sys.B[:, [lin.input_index("fin.angle")]]
+    d_fin = sys.D[:, [lin.input_index("fin.angle")]]
+    closed = control.ss(sys.A - b_fin @ k_row @ c_meas, sys.B, sys.C - d_fin @ k_row @ c_meas,
+                        sys.D, states=list(sys.state_labels), inputs=list(sys.input_labels),
+                        outputs=list(sys.output_labels))
+    return dataclasses.replace(lin, sys=closed)
+
+
+def predicted_roll_sigma(lin) -> float:
+    """Standard deviation of roll (rad) of the linear model `lin` in the FMU's sea: the same
+    wave components (waves.synthesize_components with the sea.* parameters, which the FMU's C
+    synthesis reproduces), sigma^2 = sum a_i^2 |RAO_roll(w_i, mu_i)|^2 / 2."""
+    from seakeep_model.analysis import wave_rao
+    from seakeep_model.waves import synthesize_components
+
+    comps = synthesize_components(spectrum="jonswap", hs=SEA["sea.Hs"], tp=SEA["sea.Tp"],
+                                  gamma=SEA["sea.gamma"], direction_deg=SEA["sea.direction"],
+                                  spreading=SEA["sea.spreading"], n=SEA["sea.components"],
+                                  seed=SEA["sea.seed"])
+    var = 0.0
+    for mu in np.unique(comps.heading_deg):
+        sel = comps.heading_deg == mu
+        rao, _ = wave_rao(lin, comps.omega[sel], float(mu), outputs=["motion.roll"])
+        var += 0.5 * float(np.sum(comps.amplitude[sel] ** 2 * np.abs(rao[:, 0]) ** 2))
+    return math.sqrt(var)
+
+
 def design(lin) -> Design:
     """K_p by root locus to ZETA_TARGET, K_phi = PHI_SHARE K_p w_roll, margins of the loop."""
     from seakeep_model.analysis import gain_for_roll_damping, modes, ship_mode
@@ -88,16 +123,7 @@ def design(lin) -> Design:
     g = lin.subsystem(["fin.angle"], ["velocity.roll", "motion.roll"])
     loop = control.ss(g.A, g.B, np.array([[k_p, k_phi]]) @ g.C, np.array([[k_p, k_phi]]) @ g.D)
     gm, pm, _wg, wc = control.margin(loop)
-    # the closed loop on the full model: u_fin = -K C_meas x (p and phi are states: no D)
-    sys = lin.sys
-    k_row = np.array([[k_p, k_phi]])
-    c_meas = sys.C[[lin.output_index("velocity.roll"), lin.output_index("motion.roll")], :]
-    b_fin = sys.B[:, [lin.input_index("fin.angle")]]
-    d_fin = sys.D[:, [lin.input_index("fin.angle")]]
-    closed = control.ss(sys.A - b_fin @ k_row @ c_meas, sys.B, sys.C - d_fin @ k_row @ c_meas,
-                        sys.D, states=list(sys.state_labels), inputs=list(sys.input_labels),
-                        outputs=list(sys.output_labels))
-    closed_lin = dataclasses.replace(lin, sys=closed)
+    closed_lin = closed_loop(lin, k_p, k_phi)
     roll_cl = ship_mode(modes(closed_lin), "roll")
     max_angle = float(lin.p[lin.model.index("parameters", "fin.max_angle")])
     return Design(k_p=k_p, k_phi=k_phi, max_angle=max_angle,
@@ -260,7 +286,10 @@ def main(argv: list[str] | None = None) -> int:
 
     args.out.mkdir(parents=True, exist_ok=True)
     hm = cached_hull_model(HULL)
-    d = design(linear_model(hm))
+    lin = linear_model(hm)
+    d = design(lin)
+    sigma_free = predicted_roll_sigma(lin)
+    sigma_fins = predicted_roll_sigma(closed_loop(lin, d.k_p, d.k_phi))
     print(f"design at {SPEED:g} m/s (nominal fins: {hm.nominal_fins}): K_p = {d.k_p:.4g} s, "
           f"K_phi = {d.k_phi:.4g}; roll w_n = {d.roll_frequency:.3f} rad/s, damping ratio "
           f"{d.open_loop_zeta:.3f} -> {d.closed_loop_zeta:.3f}")
@@ -268,6 +297,9 @@ def main(argv: list[str] | None = None) -> int:
           if math.isfinite(d.gain_margin) else "loop margins: gain infinite")
     print(f"  phase {d.phase_margin_deg:.1f} deg at {d.crossover:.3f} rad/s (zero-order hold "
           f"at {CONTROL_PERIOD:g} s costs {d.hold_phase_loss_deg:.1f} deg)")
+    print(f"linear prediction in this sea (no saturation): significant roll (2 sigma) "
+          f"{math.degrees(2 * sigma_free):.2f} deg without fins, "
+          f"{math.degrees(2 * sigma_fins):.2f} deg with (ratio {sigma_fins / sigma_free:.2f})")
     duration = 60.0 * args.minutes
     with tempfile.TemporaryDirectory() as tmp:
         fmu = build(hm, Path(tmp))

@@ -14,6 +14,7 @@ import math
 import sys
 import tempfile
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -36,16 +37,18 @@ def setup():
     ex = _example()
     hm = hull_model(ex.HULL, speed=[0.0, ex.SPEED], heading_deg=[45.0, 90.0, 135.0],
                     omega=np.linspace(0.3, 1.6, 27))
-    design = ex.design(ex.linear_model(hm))
+    lin = ex.linear_model(hm)
+    design = ex.design(lin)
     with tempfile.TemporaryDirectory() as tmp:
         fmu = ex.build(hm, Path(tmp))
         runs = {"free": ex.simulate_fmpy(fmu, None, 300.0),
                 "fins": ex.simulate_fmpy(fmu, design, 300.0)}
-        yield ex, design, runs, fmu   # the FMU lives until the module's tests are done
+        # the FMU lives until the module's tests are done
+        yield SimpleNamespace(ex=ex, d=design, runs=runs, fmu=fmu, lin=lin)
 
 
 def test_design_on_the_linear_model(setup):
-    ex, d, _, _ = setup
+    ex, d = setup.ex, setup.d
     assert hm_nominal_fins_used(d)
     # the lightly damped roll mode (potential damping only: a few per cent of critical)
     assert d.open_loop_zeta < 0.1
@@ -64,7 +67,7 @@ def hm_nominal_fins_used(d) -> bool:
 
 
 def test_fins_at_least_halve_the_significant_roll(setup):
-    ex, d, runs, _ = setup
+    ex, d, runs = setup.ex, setup.d, setup.runs
     free, fins = (ex.statistics(runs[k], d) for k in ("free", "fins"))
     # the sea excites roll near resonance: several degrees without fins
     assert free["roll_significant_deg"] > 3.0
@@ -72,7 +75,7 @@ def test_fins_at_least_halve_the_significant_roll(setup):
 
 
 def test_fin_angle_within_its_limits(setup):
-    _, d, runs, _ = setup
+    d, runs = setup.d, setup.runs
     fin = runs["fins"].fin
     assert np.max(np.abs(fin)) <= d.max_angle
     # the fins work: not idle, not saturated most of the time
@@ -85,9 +88,23 @@ def test_open_simulation_platform_runs_the_same_loop(setup):
     what the FMPy loop commands from the calm start (roll 0), then both set fin.angle from the
     outputs at each communication point before the next step."""
     pytest.importorskip("libcosimpy")
-    ex, d, runs, fmu = setup
+    ex, d, runs, fmu = setup.ex, setup.d, setup.runs, setup.fmu
     osp = ex.simulate_osp(fmu, d, 60.0)
     n = len(osp.t)
     fmpy_roll = runs["fins"].roll[1:n + 1]     # the FMPy run at t = 0.1, 0.2, ... s
     # same binary, same inputs: equal to round-off
     np.testing.assert_allclose(osp.roll, fmpy_roll, rtol=0, atol=1e-12)
+
+
+def test_simulated_roll_reduction_agrees_with_the_linear_prediction(setup):
+    """The same wave components through the linear model (no saturation) predict the roll
+    reduction; the simulated one is a little smaller (the fins saturate part of the time).
+    (The absolute roll of a 4-minute record of this narrow-band, lightly damped roll is only
+    known to +-30 %, ~10 envelope correlation times of 1/(zeta w_n) = 25 s; the ratio of two
+    records of the same sea is much better determined.)"""
+    ex, d, runs, lin = setup.ex, setup.d, setup.runs, setup.lin
+    free, fins = (ex.statistics(runs[k], d) for k in ("free", "fins"))
+    ratio_lin = (ex.predicted_roll_sigma(ex.closed_loop(lin, d.k_p, d.k_phi))
+                 / ex.predicted_roll_sigma(lin))
+    ratio_sim = fins["roll_significant_deg"] / free["roll_significant_deg"]
+    assert ratio_lin < ratio_sim < ratio_lin + 0.1
