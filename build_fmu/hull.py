@@ -10,14 +10,18 @@ from build_fmu.build import build_fmu
 
 MODELS = ("linear", "nonlinear", "combined")
 
-# Default of the FMU parameter model.spring.period_s (s). Strip theory gives sway and yaw no
-# restoring and, at forward speed, a destabilising Munk yaw moment (the wigley's linear model
-# has a real sway-yaw eigenvalue of +0.05 1/s at 3 m/s), so a free FMU drifts or diverges in a
-# long co-simulation. The weak spring (60 s, far below wave periods: it changes the sway/yaw
-# response at 10 s waves by about (10/60)^2 ~ 3 %) keeps it bounded; set the parameter to 0
-# in the FMU, or pass spring_period_s=0, for the free ship. The analysis tools
-# (seakeep_model.analysis) keep the spring off by default.
-FMU_SPRING_PERIOD_S = 60.0
+# Defaults of the FMU parameters model.spring.period_s (s) and model.spring.damping_ratio.
+# Strip theory gives sway and yaw no restoring and, at forward speed, a destabilising Munk
+# yaw moment (the wigley's free linear model has a real sway-yaw eigenvalue of +0.05 1/s at
+# 3 m/s), so a free FMU drifts or diverges in a long co-simulation. The weak spring keeps it
+# bounded (the spring also cancels the negative static yaw stiffness). Measured on the wigley
+# (seakeep_model.analysis, mu = 120 deg, 0-9.4 m/s): 300 s with damping ratio 0.1 is stable at
+# every speed (slowest mode -0.0005..-0.0013 1/s) and changes roll and sway by at most 3 % at
+# the (potential-damped, very sharp) roll resonance and < 1 % elsewhere; a stiffer 60 s / 0.7
+# spring cut the resonant roll by half through the sway-roll coupling. Set the period to 0 in
+# the FMU, or pass spring_period_s=0, for the free ship. The analysis tools keep it off.
+FMU_SPRING_PERIOD_S = 300.0
+FMU_SPRING_DAMPING_RATIO = 0.1
 
 
 def model_from_hull(hull, progress: Callable[[str], None] | None = None,
@@ -54,7 +58,8 @@ def model_from_hull(hull, progress: Callable[[str], None] | None = None,
     say(f"strip theory for {hull.name} (sections, radiation, excitation)")
     db = hydro_database(hull)
     say("fitting the radiation state space and building the CasADi model")
-    linear = build_model(db, ModelOptions.from_hull(hull, spring_period_s=spring_period_s))
+    linear = build_model(db, ModelOptions.from_hull(hull, spring_period_s=spring_period_s,
+                                                       spring_damping_ratio=FMU_SPRING_DAMPING_RATIO))
     if nonlinear is None:
         return linear
     from seakeep_model.motion.nonlinear import combine_with_linear
@@ -93,5 +98,6 @@ def build_from_hydro(hull, hydro, out_path, fmi_version: int = 2,
     db, report = load_hydro_with_report(hydro, name=hull.name)
     say(f"imported: {report.text()}")
     say("fitting the radiation state space and building the CasADi model")
-    model = build_model(db, ModelOptions.from_hull(hull, spring_period_s=spring_period_s))
+    model = build_model(db, ModelOptions.from_hull(hull, spring_period_s=spring_period_s,
+                                                       spring_damping_ratio=FMU_SPRING_DAMPING_RATIO))
     return build_fmu(model, out_path, fmi_version, progress=progress, **kwargs)

@@ -32,7 +32,8 @@ def register(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--spring-period", type=float, default=None, metavar="S",
                         help="default of model.spring.period_s, the weak surge/sway/yaw "
                              "spring that keeps a co-simulated ship from drifting (default "
-                             "60 s; 0 = off, the free ship, unstable in yaw at speed)")
+                             "300 s, damping ratio 0.1; 0 = off: the free ship, unstable in "
+                             "yaw at speed)")
     parser.add_argument("--hydro", default=None, metavar="FILE",
                         help="take the hydrodynamics from a panel code instead of strip "
                              "theory: a Capytaine dataset (.nc) or WAMIT output (.1/.3/.hst "

@@ -7,11 +7,11 @@
    frequency-domain prediction (strip-theory RAOs x the same directional spectrum,
    2 sqrt(m0)), and write plots: time series, spectra, RAOs.
 
-The FMU's weak horizontal spring (`model.spring.period_s`) is switched on: strip theory has
-no sway/yaw restoring and a destabilising Munk yaw moment at speed, so a free linear model
-drifts or diverges in yaw in a long run; the spring (period far below the wave frequencies)
-keeps it bounded without changing the response at wave frequencies much. Sway and yaw
-statistics are therefore only indicative; heave, roll and pitch are the comparison.
+The FMU's weak horizontal spring (`model.spring.period_s`, 300 s by default in FMUs built
+from a hull) is left on: strip theory has no sway/yaw restoring and a destabilising Munk yaw
+moment at speed, so a free linear model diverges in yaw in a long run. Surge, sway and yaw
+statistics are therefore indicative (the spring and the slow start-up drift enter them);
+heave, roll and pitch are the comparison.
 """
 
 from __future__ import annotations
@@ -92,7 +92,7 @@ def run(args: argparse.Namespace) -> int:
     start = {"sea.spectrum": 1, "sea.Hs": args.hs, "sea.Tp": args.tp, "sea.gamma": args.gamma,
              "sea.direction": args.heading, "sea.spreading": args.spreading,
              "sea.components": args.components, "sea.seed": args.seed,
-             "model.spring.period_s": 60.0, "ship.speed": args.speed}
+             "ship.speed": args.speed}
     res = simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=args.duration,
                        output_interval=args.step, start_values=start, output=outputs)
     t = res["time"]
@@ -104,6 +104,13 @@ def run(args: argparse.Namespace) -> int:
     table = rao_table(hull, omega=omega, heading_deg=headings, speed=[args.speed])
     stats = response_statistics(table["rao"], table["omega_e"], args.hs, args.tp, "jonswap",
                                 args.gamma, args.heading, args.spreading)
+    from seakeep_model.strip.statistics import realisation_significant_amplitudes
+    from seakeep_model.waves import synthesize_components
+
+    comps = synthesize_components(spectrum="jonswap", hs=args.hs, tp=args.tp, gamma=args.gamma,
+                                  direction_deg=args.heading, spreading=args.spreading,
+                                  n=args.components, seed=args.seed, g=hull.g)
+    real = realisation_significant_amplitudes(hull, comps, args.speed)
     rows = []
     for dof in DOFS + ("elevation",):
         series = res["wave.elevation"] if dof == "elevation" else res[f"motion.{dof}"]
@@ -112,9 +119,11 @@ def run(args: argparse.Namespace) -> int:
         td = 2.0 * np.std(x) * scale
         if dof == "elevation":
             fd = args.hs / 2.0
+            rd = 2.0 * float(np.sqrt(np.sum(comps.amplitude**2) / 2.0))
         else:
             fd = float(stats["significant_amplitude"].sel(dof=dof).values.squeeze()) * scale
-        rows.append((dof, td, fd))
+            rd = real[dof] * scale
+        rows.append((dof, td, fd, rd))
     _print_table(rows, args)
     _plots(out, res, keep, table, stats, args)
     np.savez(out / "timeseries.npz", **{n: res[n] for n in res.dtype.names})
@@ -125,13 +134,20 @@ def run(args: argparse.Namespace) -> int:
 def _print_table(rows, args) -> None:
     print(f"\nSignificant amplitudes (2 sqrt m0): {args.hull}, JONSWAP Hs {args.hs:g} m, "
           f"Tp {args.tp:g} s, gamma {args.gamma:g}, heading {args.heading:g} deg, "
-          f"spreading s = {args.spreading:g}, speed {args.speed:g} m/s")
-    print(f"{'quantity':<16}{'time domain':>14}{'frequency dom.':>16}{'ratio':>9}")
-    for dof, td, fd in rows:
+          f"spreading s = {args.spreading:g}, speed {args.speed:g} m/s, "
+          f"{args.components} components")
+    print("  FMU: the time series (after the start-up); spectrum: strip-theory RAOs x the "
+          "continuous directional spectrum;\n  components: strip-theory RAOs at exactly the "
+          "FMU's wave components (what a linear model must give for this realisation)")
+    print(f"{'quantity':<16}{'FMU':>10}{'spectrum':>10}{'ratio':>8}{'components':>12}"
+          f"{'ratio':>8}")
+    for dof, td, fd, rd in rows:
         unit = "m" if dof == "elevation" else UNITS[dof]
-        ratio = td / fd if fd > 0 else float("nan")
-        mark = "" if dof in COMPARED or dof == "elevation" else "  (spring on: indicative)"
-        print(f"{dof + ' [' + unit + ']':<16}{td:>14.4g}{fd:>16.4g}{ratio:>9.3f}{mark}")
+        r1 = td / fd if fd > 0 else float("nan")
+        r2 = td / rd if rd > 0 else float("nan")
+        mark = "" if dof in COMPARED or dof == "elevation" else "  (spring, drift: indicative)"
+        print(f"{dof + ' [' + unit + ']':<16}{td:>10.4g}{fd:>10.4g}{r1:>8.3f}{rd:>12.4g}"
+              f"{r2:>8.3f}{mark}")
 
 
 def _plots(out: Path, res, keep, table, stats, args) -> None:

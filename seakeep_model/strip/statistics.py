@@ -168,3 +168,32 @@ def deck_wetness_and_slamming(rao: xr.Dataset, point, freeboard: float, draft: f
         attrs={"point": list(map(float, point)), "freeboard": freeboard, "draft": draft,
                "threshold_velocity": v_th, **st.attrs},
     )
+
+
+def realisation_significant_amplitudes(hull, components, speed: float = 0.0,
+                                       method: str = "stf") -> dict[str, float]:
+    """Significant amplitudes 2 sqrt(m0) of the linear response to exactly these wave
+    components (m or rad; m0 = sum_i |RAO(w_i, mu_i, U)|^2 a_i^2 / 2, strip theory at each
+    component's own frequency and heading).
+
+    This is what a linear time-domain run with these components must give, whatever the
+    discretisation: compare a simulation with it to test the simulator, and with the
+    continuous-spectrum prediction (`response_statistics`) to see the sampling effect of a
+    finite number of components (large for a lightly damped roll resonance).
+    components: anything with `omega` (rad/s), `heading_deg` and `amplitude` (m) arrays,
+    e.g. seakeep_model.waves.WaveComponents.
+    """
+    from seakeep_model.strip.build import rao_table
+
+    omega = np.asarray(components.omega, dtype=float)
+    order = np.argsort(omega)
+    headings, which = np.unique(np.asarray(components.heading_deg, dtype=float),
+                                return_inverse=True)
+    table = rao_table(hull, omega=omega[order], heading_deg=headings, speed=[speed],
+                      method=method)
+    rank = np.empty(len(order), dtype=int)
+    rank[order] = np.arange(len(order))
+    rao = table["rao"].values[0][which, rank, :]                           # (n, dof)
+    amp = np.asarray(components.amplitude, dtype=float)
+    m0 = np.sum(np.abs(rao) ** 2 * amp[:, None] ** 2 / 2, axis=0)
+    return dict(zip(table["dof"].values.tolist(), (2 * np.sqrt(m0)).tolist(), strict=True))
