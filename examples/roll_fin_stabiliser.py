@@ -2,9 +2,10 @@
 
 Ship: the built-in Wigley hull (100 m) at 6 m/s with its NOMINAL fins (the hull file has no
 [fins]; seakeep_model.analysis.hull_model: a pair of 5 m^2 fins, CL_alpha 3 /rad, lever B/2,
-limit 25 deg), the weak horizontal spring on (model.spring.period_s = 60 s: the linear
-sway-yaw model is directionally unstable at speed without it; the spring acts on surge, sway
-and yaw only).
+limit 25 deg), the weak horizontal spring on with the FMU's defaults (build_fmu.hull:
+model.spring.period_s 300 s, damping ratio 0.1; the linear sway-yaw model is directionally
+unstable at speed without it; a stiffer 60 s / 0.7 spring would halve the resonant roll
+through the sway-roll coupling and flatter the ship without fins).
 
 Design (python-control, on seakeep_model.analysis.linearize at 6 m/s, all 6 DOFs coupled):
     fin.angle = -(K_p p + K_phi phi)     (p roll rate rad/s, phi roll angle rad)
@@ -45,9 +46,12 @@ from pathlib import Path
 import control
 import numpy as np
 
+from build_fmu.hull import FMU_SPRING_DAMPING_RATIO, FMU_SPRING_PERIOD_S
+
 HULL = "wigley"
 SPEED = 6.0               # m/s (Fn 0.19)
-SPRING_PERIOD = 60.0      # s, model.spring.period_s
+SPRING = {"model.spring.period_s": FMU_SPRING_PERIOD_S,
+          "model.spring.damping_ratio": FMU_SPRING_DAMPING_RATIO}
 ZETA_TARGET = 0.35        # closed-loop roll damping ratio of the design
 PHI_SHARE = 0.2           # K_phi = PHI_SHARE K_p w_roll
 CONTROL_PERIOD = 0.1      # s: controller sample period = communication step
@@ -76,7 +80,7 @@ def linear_model(hm):
     from seakeep_model.analysis import OperatingPoint, linearize
 
     point = OperatingPoint(speed=SPEED, heading_deg=SEA["sea.direction"],
-                           parameters={"model.spring.period_s": SPRING_PERIOD})
+                           parameters=SPRING)
     return linearize(hm.model, point)
 
 
@@ -169,7 +173,7 @@ def simulate_fmpy(fmu_path: Path, d: Design | None, duration: float) -> Run:
         fmu.instantiate()
         fmu.setupExperiment(startTime=0.0)
         fmu.enterInitializationMode()
-        for name, value in {**SEA, "model.spring.period_s": SPRING_PERIOD,
+        for name, value in {**SEA, **SPRING,
                             "ship.speed": SPEED}.items():
             if types[name] == "Integer":
                 fmu.setInteger([vr[name]], [int(value)])
@@ -214,7 +218,7 @@ def simulate_osp(fmu_path: Path, d: Design | None, duration: float) -> Run:
     t0 = time.perf_counter()
     ex = CosimExecution.from_step_size(step_size=int(round(CONTROL_PERIOD * 1e9)))
     ship = ex.add_local_slave(CosimLocalSlave(fmu_path=str(fmu_path), instance_name="ship"))
-    for name, value in {**SEA, "model.spring.period_s": SPRING_PERIOD,
+    for name, value in {**SEA, **SPRING,
                         "ship.speed": SPEED}.items():
         if types[name] == "Integer":
             ex.integer_initial_value(ship, vr[name], int(value))
