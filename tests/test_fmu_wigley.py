@@ -44,13 +44,13 @@ def test_irregular_sea_at_speed_matches_the_spectral_prediction(fmu):
     """30 minutes, 300 components of a short-crested sea at 5 m/s.
 
     Against the continuous spectrum (strip RAOs x directional JONSWAP): heave and pitch
-    within the issue's 10 % (their sampling scatter over ~25 wave groups is ~4 %). Roll is
-    potential-damped only on this hull: its resonance is so narrow that a few components
-    decide it, and this realisation's own linear prediction is 20 % below the continuous
-    one, so roll is held against the realisation instead. Against the realisation (the
+    within the issue's 10 % (their sampling scatter over ~25 wave groups is ~4 %). Roll
+    (5 % of critical damping on this hull) has a narrow resonance that a few components
+    decide, so a realisation's own linear prediction can differ from the continuous one by
+    ~20 %: roll is held against the realisation instead. Against the realisation (the
     same 300 components, exact for a linear model) all three within 5 %: the FMU's linear
     interpolation of the excitation table between its 0.04 rad/s frequency nodes costs up
-    to ~3 %, the weak 300 s spring ~1 % at the roll resonance."""
+    to ~3 %, the weak 300 s spring ~2 % at the roll resonance."""
     seed, n = 7, 300
     res = simulate_fmu(str(fmu), stop_time=1900.0, output_interval=0.1,
                        start_values={"sea.spectrum": 1, "sea.Hs": HS, "sea.Tp": TP,

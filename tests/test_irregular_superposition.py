@@ -39,9 +39,15 @@ BAD_SPRING = (60.0, 0.7)  # the spring of the bug report
 
 @pytest.fixture(scope="module")
 def ship():
-    from seakeep_model.hull import load_hull
+    from importlib import resources
 
-    hull = load_hull("wigley")
+    from seakeep_model.hull import loads_hull
+
+    # the wigley with potential-flow roll damping only (its [roll_damping] table removed):
+    # the sharp resonance is what makes roll sensitive to the spring (the defect's setting)
+    text = (resources.files("seakeep_model.hull") / "builtin" / "wigley.toml").read_text()
+    hull = loads_hull(text.split("[roll_damping]")[0], source="wigley, potential damping")
+    assert hull.roll_damping is None
     model = build_model(hydro_database(hull), ModelOptions.from_hull(hull))
     strip = strip_model_for(hull, omega_range=(0.02, 6.0))
     # 100 components over 0.35-2.8 rad/s (bins 0.024 rad/s): seed 3 puts one at 0.8005 rad/s,
