@@ -30,6 +30,7 @@ observer and writes fin.angle through an override manipulator, stepping the exec
 step at a time.
 
 Run:  .venv/bin/python examples/roll_fin_stabiliser.py [--minutes 20] [--out out/]
+      [--direction 90]   (60: stern-quartering seas; the design does not depend on it)
 """
 
 from __future__ import annotations
@@ -285,7 +286,10 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--minutes", type=float, default=20.0)
     parser.add_argument("--out", type=Path, default=Path("out"))
+    parser.add_argument("--direction", type=float, default=SEA["sea.direction"],
+                        help="mean wave heading mu, deg (90 beam, 60 stern-quartering seas)")
     args = parser.parse_args(argv)
+    SEA["sea.direction"] = args.direction
     from seakeep_model.analysis import cached_hull_model
 
     args.out.mkdir(parents=True, exist_ok=True)
@@ -329,7 +333,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"  fin angle rms {sb['fin_rms_deg']:.2f} deg, max {sb['fin_max_deg']:.2f} deg, "
               f"at the {math.degrees(d.max_angle):.0f} deg limit "
               f"{100 * sb['fin_saturated_share']:.1f} % of the time")
-    png = args.out / "roll_fin_stabiliser.png"
+    png = args.out / f"roll_fin_stabiliser_mu{args.direction:g}.png"
     plot(free, fins, d, png)
     print(f"wrote {png}")
     return 0
