@@ -41,6 +41,12 @@
 
 /* ---- random numbers (splitmix64) ---------------------------------------------------- */
 static uint64_t rng_state;
+#ifdef SK_LIBFUZZER
+/* under libFuzzer the input bytes make the choices (one byte each, coverage-guided); the
+ * values come from splitmix64 seeded by the input; when the bytes run out the run ends */
+static const uint8_t *fz_data;
+static size_t fz_size, fz_pos;
+#endif
 static uint64_t rnd(void)
 {
     uint64_t z = (rng_state += UINT64_C(0x9E3779B97F4A7C15));
@@ -48,9 +54,21 @@ static uint64_t rnd(void)
     z = (z ^ (z >> 27)) * UINT64_C(0x94D049BB133111EB);
     return z ^ (z >> 31);
 }
-static int rint_below(int n) { return (int)(rnd() % (uint64_t)n); }
+static int rint_below(int n)
+{
+#ifdef SK_LIBFUZZER
+    if (fz_pos < fz_size && n <= 256) return fz_data[fz_pos++] % n;
+#endif
+    return (int)(rnd() % (uint64_t)n);
+}
 static double runif(void) { return (double)(rnd() >> 11) * (1.0 / 9007199254740992.0); }
-static int chance(double p) { return runif() < p; }
+static int chance(double p)
+{
+#ifdef SK_LIBFUZZER
+    if (fz_pos < fz_size) return (double)fz_data[fz_pos++] < p * 256.0;
+#endif
+    return runif() < p;
+}
 
 /* ---- bookkeeping ---------------------------------------------------------------------- */
 enum { K_FMI2_CS, K_FMI2_ME, K_FMI3_CS, K_FMI3_ME, K_COUNT };
@@ -860,6 +878,47 @@ static void legal(slot *s)
     end(s, st, 1);
 }
 
+/* one step of the random walk: pick an instance, then a legal or a random call */
+static void one_iteration(void)
+{
+    slot *s = &slots[rint_below(SLOTS)];
+    if (!s->used) { do_instantiate(s); return; }
+    if (chance(0.004)) { do_free(s); return; }
+    if (s->last >= 3 && chance(0.7)) {   /* leave the Error state: reset (or free) */
+        int st;
+        if (chance(0.1)) { do_free(s); return; }
+        begin(s, "Reset");
+        st = s->kind <= K_FMI2_ME ? (int)fmi2Reset(s->c) : (int)fmi3Reset(s->c);
+        end(s, st, 1);
+        if (st == 0) s->t = 0.0;
+        return;
+    }
+    if (chance(0.75)) legal(s);
+    else if (s->kind <= K_FMI2_ME) fuzz2(s);
+    else fuzz3(s);
+}
+
+#ifdef SK_LIBFUZZER
+/* clang -fsanitize=fuzzer,address,undefined: each input is one sequence of up to 2 000 calls
+ * on fresh instances; an unlogged refusal or a violated invariant aborts (a finding) */
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    int k;
+    uint64_t seed = 1469598103934665603u;
+    size_t i;
+    for (i = 0; i < size; i++) seed = (seed ^ data[i]) * 1099511628211u;   /* FNV-1a */
+    rng_state = seed;
+    fz_data = data;
+    fz_size = size;
+    fz_pos = 0;
+    n_calls = 0;
+    while (fz_pos < fz_size && n_calls < 2000) one_iteration();
+    for (k = 0; k < SLOTS; k++) if (slots[k].used) do_free(&slots[k]);
+    if (n_unlogged || n_violations) abort();
+    (void)KIND_NAME;
+    return 0;
+}
+#else
 int main(int argc, char **argv)
 {
     long calls, k;
@@ -870,23 +929,7 @@ int main(int argc, char **argv)
     calls = atol(argv[1]);
     rng_state = (uint64_t)strtoull(argv[2], NULL, 10);
     verbose = argc > 3 ? (int)strlen(argv[3]) - 1 : 0;
-    while (n_calls < calls) {
-        slot *s = &slots[rint_below(SLOTS)];
-        if (!s->used) { do_instantiate(s); continue; }
-        if (chance(0.004)) { do_free(s); continue; }
-        if (s->last >= 3 && chance(0.7)) {   /* leave the Error state: reset (or free) */
-            int st;
-            if (chance(0.1)) { do_free(s); continue; }
-            begin(s, "Reset");
-            st = s->kind <= K_FMI2_ME ? (int)fmi2Reset(s->c) : (int)fmi3Reset(s->c);
-            end(s, st, 1);
-            if (st == 0) s->t = 0.0;
-            continue;
-        }
-        if (chance(0.75)) legal(s);
-        else if (s->kind <= K_FMI2_ME) fuzz2(s);
-        else fuzz3(s);
-    }
+    while (n_calls < calls) one_iteration();
     for (k = 0; k < SLOTS; k++) if (slots[k].used) do_free(&slots[k]);
     printf("calls %ld ok %ld warning %ld discard %ld error %ld fatal %ld unlogged %ld "
            "violations %ld instances %ld max_call_ms %.3f\n", n_calls, n_status[0], n_status[1],
@@ -896,3 +939,4 @@ int main(int argc, char **argv)
     (void)KIND_NAME;
     return n_unlogged || n_violations ? 1 : 0;
 }
+#endif
