@@ -22,6 +22,10 @@ BROKEN = '''
 def run(quick):
     raise RuntimeError("boom")
 '''
+NO_QUICK = '''
+def run(calls=10):
+    return {"calls": calls}
+'''
 
 
 def test_report_table_goals_and_failures(tmp_path, capsys):
@@ -29,6 +33,7 @@ def test_report_table_goals_and_failures(tmp_path, capsys):
     bench.mkdir()
     (bench / "bench_fake.py").write_text(textwrap.dedent(FAKE))
     (bench / "bench_broken.py").write_text(textwrap.dedent(BROKEN))
+    (bench / "bench_slow.py").write_text(textwrap.dedent(NO_QUICK))
     out = tmp_path / "out"
     rc = main(["bench", "--quick", "--bench-dir", str(bench), "--out", str(out)])
     assert rc == 1                                   # one benchmark failed
@@ -40,12 +45,14 @@ def test_report_table_goals_and_failures(tmp_path, capsys):
         "| fake | FMPy / C driver | 3.25 |  |  |",
     ]
     assert "| broken | FAILED: RuntimeError: boom |" in md
+    assert "| slow | skipped: its run() has no quick mode |" in md   # no quick mode
     assert "cores; Python" in md and "(quick smoke run)" in md
     assert "- fake: scipy timed over 600 s, scaled" in md
     data = json.loads((out / "bench.json").read_text())
     assert data["quick"] is True and data["results"]["fake"]["quick_seen"] is True
     assert data["results"]["fake"]["ratios"]["FMPy / C driver"] == 3.25
     assert data["errors"] == {"broken": "RuntimeError: boom"}
+    assert "slow" in data["skipped"] and "slow" not in data["results"]
     assert data["machine"]["cores"] >= 1 and data["machine"]["cpu"]
     assert capsys.readouterr().out == md             # the table is also printed
 
@@ -55,10 +62,13 @@ def test_only_selects_and_unknown_names_are_refused(tmp_path, capsys):
     bench.mkdir()
     (bench / "bench_fake.py").write_text(textwrap.dedent(FAKE))
     (bench / "bench_broken.py").write_text(textwrap.dedent(BROKEN))
+    (bench / "bench_slow.py").write_text(textwrap.dedent(NO_QUICK))
     assert main(["bench", "--bench-dir", str(bench), "--out", str(tmp_path), "--only",
-                 "fake"]) == 0
+                 "fake", "slow"]) == 0
     data = json.loads((tmp_path / "bench.json").read_text())
-    assert list(data["results"]) == ["fake"] and data["quick"] is False
+    assert list(data["results"]) == ["fake", "slow"] and data["quick"] is False
+    assert data["results"]["slow"] == {"calls": 10}      # run() without arguments
+    assert "| slow | (no ratios: see bench.json) |" in (tmp_path / "bench.md").read_text()
     assert main(["bench", "--bench-dir", str(bench), "--only", "nope"]) == 2
     assert "nope" in capsys.readouterr().err
 
@@ -69,9 +79,8 @@ def test_markdown_formats_large_and_small_values():
     assert "| b | r | 1,234,568 |  |  |" in md and "| b | s | 0.0123 |  |  |" in md
 
 
-def test_every_shipped_benchmark_has_run_quick():
+def test_shipped_benchmarks_have_run_quick():
     found = discover(BENCH_DIR)
-    assert {"fmu", "strip"} <= set(found)
-    for name, path in found.items():
-        params = inspect.signature(load(path).run).parameters
+    for name in ("fmu", "strip", "operability"):
+        params = inspect.signature(load(found[name]).run).parameters
         assert "quick" in params, name

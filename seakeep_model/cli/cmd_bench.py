@@ -1,8 +1,10 @@
 """`seakeep bench [--quick] [--out DIR] [--only NAME ...]`: run the benchmarks of bench/.
 
 Every `bench/bench_<name>.py` of the source checkout defines `run(quick: bool) -> dict`; the
-dict has at least `ratios` ({label: number}) and may have `goals` ({label: minimum}, for
-labels of `ratios`) and `notes` (list of str).  This command runs each (or those named by
+dict has `ratios` ({label: number}) and may have `goals` ({label: minimum}, for labels of
+`ratios`) and `notes` (list of str).  A bench whose run() takes no `quick` is run without
+arguments, and skipped under --quick (said so in the report); a result without `ratios` is
+kept in bench.json and noted in bench.md.  This command runs each (or those named by
 --only), then writes DIR/bench.json (machine, date, every result in full, errors) and
 DIR/bench.md (the machine, then one Markdown table of every ratio with its goal and whether
 it is met).  A benchmark that fails is reported (stderr, bench.json, bench.md) and the exit
@@ -81,7 +83,7 @@ def _number(v) -> str:
 
 
 def markdown(results: dict[str, dict], errors: dict[str, str], info: dict,
-             quick: bool) -> str:
+             quick: bool, skipped: dict[str, str] | None = None) -> str:
     """bench.md: the machine, then | benchmark | ratio | value | goal | met | rows."""
     lines = ["# seakeep benchmarks" + (" (quick smoke run)" if quick else ""), "",
              f"Machine: {info['cpu']}, {info['cores']} cores; Python {info['python']}, "
@@ -94,6 +96,11 @@ def markdown(results: dict[str, dict], errors: dict[str, str], info: dict,
             met = "" if goal is None else ("yes" if value >= goal else "**no**")
             lines.append(f"| {name} | {label} | {_number(value)} | "
                          f"{'' if goal is None else '>= ' + _number(goal)} | {met} |")
+    for name, res in results.items():
+        if not res.get("ratios"):
+            lines.append(f"| {name} | (no ratios: see bench.json) |  |  |  |")
+    for name, msg in (skipped or {}).items():
+        lines.append(f"| {name} | skipped: {msg} |  |  |  |")
     for name, msg in errors.items():
         lines.append(f"| {name} | FAILED: {msg} |  |  |  |")
     notes = [(n, note) for n, r in results.items() for note in r.get("notes", [])]
@@ -103,7 +110,8 @@ def markdown(results: dict[str, dict], errors: dict[str, str], info: dict,
 
 
 def write_report(out: Path, results: dict[str, dict], errors: dict[str, str], quick: bool,
-                 info: dict | None = None) -> tuple[Path, Path]:
+                 info: dict | None = None,
+                 skipped: dict[str, str] | None = None) -> tuple[Path, Path]:
     """Write out/bench.json and out/bench.md; returns their paths."""
     import json
 
@@ -112,17 +120,19 @@ def write_report(out: Path, results: dict[str, dict], errors: dict[str, str], qu
     info = info or machine()
     out.mkdir(parents=True, exist_ok=True)
     js, md = out / "bench.json", out / "bench.md"
-    payload = {"machine": info, "quick": quick, "results": results, "errors": errors}
+    payload = {"machine": info, "quick": quick, "results": results, "errors": errors,
+               "skipped": skipped or {}}
     try:
         text = dumps_json(payload)
     except (TypeError, ValueError):   # a result with objects or infinities: keep going
         text = json.dumps(payload, indent=2, default=str)
     js.write_text(text if text.endswith("\n") else text + "\n")
-    md.write_text(markdown(results, errors, info, quick))
+    md.write_text(markdown(results, errors, info, quick, skipped))
     return js, md
 
 
 def run(args: argparse.Namespace) -> int:
+    import inspect
     import time
     import traceback
 
@@ -140,20 +150,30 @@ def run(args: argparse.Namespace) -> int:
                            f"{', '.join(found)}")
     results: dict[str, dict] = {}
     errors: dict[str, str] = {}
+    skipped: dict[str, str] = {}
     for name in names:
         t0 = time.perf_counter()
         print(f"[bench] {name} ({found[name].name}){' --quick' if args.quick else ''} ...",
               file=sys.stderr, flush=True)
         try:
-            res = load(found[name]).run(args.quick)
-            if not isinstance(res, dict) or not isinstance(res.get("ratios"), dict):
-                raise SeakeepError("run() must return a dict with a 'ratios' dict")
+            fn = load(found[name]).run
+            if "quick" in inspect.signature(fn).parameters:
+                res = fn(quick=args.quick)
+            elif args.quick:
+                skipped[name] = "its run() has no quick mode"
+                continue
+            else:
+                res = fn()
+            if not isinstance(res, dict):
+                raise SeakeepError(f"run() returned {type(res).__name__}, not a dict")
+            if not isinstance(res.get("ratios", {}), dict):
+                raise SeakeepError("'ratios' of the result is not a dict")
             results[name] = res
         except Exception as exc:   # noqa: BLE001 - one failing benchmark must not stop the rest
             errors[name] = f"{type(exc).__name__}: {exc}"
             traceback.print_exc(file=sys.stderr)
         print(f"[bench] {name}: {time.perf_counter() - t0:.1f} s", file=sys.stderr, flush=True)
-    js, md = write_report(Path(args.out), results, errors, args.quick)
+    js, md = write_report(Path(args.out), results, errors, args.quick, skipped=skipped)
     print(md.read_text(), end="")
     print(f"wrote {js} and {md}", file=sys.stderr)
     return 1 if errors else 0
