@@ -1,7 +1,7 @@
 """`seakeep rao HULL --speed U --heading DEG`: strip-theory RAOs at one speed and heading.
 
 JSON contract (--json):
-    {"hull": str, "method": str, "speed": m/s, "heading_deg": deg,
+    {"hull": str, "method": str, "transom": bool, "speed": m/s, "heading_deg": deg,
      "omega": [rad/s], "omega_e": [rad/s], "k": [rad/m],
      "dofs": {"surge"|"sway"|"heave"|"roll"|"pitch"|"yaw":
               {"amplitude": [...], "phase_deg": [...]}},
@@ -41,6 +41,9 @@ def register(parser: argparse.ArgumentParser) -> None:
                         help="wave frequencies, rad/s (default: the hull's table)")
     parser.add_argument("--method", choices=("stf", "osm"), default="stf",
                         help="strip method: stf (STF heave-pitch + Tasai N.S.M.) or osm")
+    parser.add_argument("--transom", action="store_true",
+                        help="add the Salvesen-Tuck-Faltinsen transom-stern end terms at the "
+                             "aft section (method stf only)")
     parser.add_argument("--wave-amplitude", type=float, default=None, metavar="M",
                         help="wave amplitude for the equivalent-linear quadratic roll damping")
     out = parser.add_mutually_exclusive_group()
@@ -69,7 +72,8 @@ def parse_omega(text: str):
 
 
 def rao_summary(hull_name: str, speed: float, heading: float, omega=None,
-                method: str = "stf", wave_amplitude: float | None = None) -> dict:
+                method: str = "stf", wave_amplitude: float | None = None,
+                transom: bool = False) -> dict:
     """The JSON-ready RAO summary (see module docstring)."""
     from seakeep_model.errors import SeakeepError
     from seakeep_model.hull import load_hull
@@ -82,7 +86,7 @@ def rao_summary(hull_name: str, speed: float, heading: float, omega=None,
         raise SeakeepError(f"--heading {heading}: must be finite (deg)")
     hull = load_hull(hull_name)
     ds = rao_table(hull, omega=omega, heading_deg=[heading], speed=[speed], method=method,
-                   wave_amplitude=wave_amplitude)
+                   wave_amplitude=wave_amplitude, transom=transom)
     amp, ph = amplitude_phase(ds["rao"].isel(speed=0, heading=0))
     units = {"omega": "rad/s", "omega_e": "rad/s", "k": "rad/m", "speed": "m/s",
              "heading_deg": "deg", "phase_deg": "deg", "position": "m",
@@ -102,7 +106,7 @@ def rao_summary(hull_name: str, speed: float, heading: float, omega=None,
             "relative_velocity_amplitude": abs(pm["relative_velocity"]).values,
         }
     return {
-        "hull": hull.name, "method": method, "speed": float(speed),
+        "hull": hull.name, "method": method, "transom": bool(transom), "speed": float(speed),
         "heading_deg": float(heading),
         "omega": ds["omega"].values, "omega_e": ds["omega_e"].isel(speed=0, heading=0).values,
         "k": ds["k"].values,
@@ -151,7 +155,7 @@ def run(args: argparse.Namespace) -> int:
 
     omega = parse_omega(args.omega) if args.omega else None
     summary = rao_summary(args.hull, args.speed, args.heading, omega, args.method,
-                          args.wave_amplitude)
+                          args.wave_amplitude, transom=args.transom)
     if args.plot:
         for p in plot_summary(summary, args.plot):
             print(f"wrote {p}", file=sys.stderr)
@@ -171,8 +175,9 @@ def run(args: argparse.Namespace) -> int:
             print(",".join(f"{v:.6g}" for v in row))
         return 0
     print(f"{summary['hull']}: U = {summary['speed']:g} m/s, mu = {summary['heading_deg']:g} "
-          f"deg, method {summary['method']}; amplitudes m/m (surge, sway, heave), rad/m "
-          "(roll, pitch, yaw); phase deg (lead over the wave at the origin)")
+          f"deg, method {summary['method']}{' + transom' if summary['transom'] else ''}; "
+          "amplitudes m/m (surge, sway, heave), rad/m (roll, pitch, yaw); "
+          "phase deg (lead over the wave at the origin)")
     short = ["omega", "omega_e"] + [f"{d[:5]}" for d in DOFS for _ in (0, 1)]
     print("  ".join(f"{c:>9}" for c in short))
     print("  ".join(f"{'':>9}" for _ in range(2)) + "  " +

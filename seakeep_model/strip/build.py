@@ -23,6 +23,7 @@ from seakeep_model.errors import SeakeepError
 from seakeep_model.strip.database import HydroDatabase
 from seakeep_model.strip.excitation import wave_number
 from seakeep_model.strip.model import StripModel, strip_model
+from seakeep_model.strip.radiation import check_transom
 from seakeep_model.strip.rao import _grid, solve_rao
 from seakeep_model.strip.ship import ship_from_hull
 
@@ -77,12 +78,14 @@ def encounter_range(omega: np.ndarray, heading_deg: np.ndarray, speed: np.ndarra
 
 def strip_model_for(hull, method: str = "stf", omega_range: tuple[float, float] | None = None,
                     n_sections_grid: int = 100, sections_method: str = "auto",
-                    roll_damping="hull") -> StripModel:
+                    roll_damping="hull", transom: bool = False) -> StripModel:
     """A StripModel for `hull` (a Hull, a built-in name or a path): sections computed once
-    on `n_sections_grid` frequencies (geometric) over `omega_range` (rad/s)."""
+    on `n_sections_grid` frequencies (geometric) over `omega_range` (rad/s); `transom`:
+    STF's transom end terms at the aft station (method "stf"/"nsm" only)."""
     hull = _load(hull)
     if method not in METHODS:
         raise SeakeepError(f"strip method '{method}': expected one of {tuple(METHODS)}")
+    check_transom(transom, *METHODS[method])
     if omega_range is None:
         g = default_grids(hull)
         omega_range = (float(g["omega_e"][0]), float(g["omega_e"][-1]))
@@ -92,34 +95,38 @@ def strip_model_for(hull, method: str = "stf", omega_range: tuple[float, float] 
     grid = np.geomspace(lo, hi, n_sections_grid)
     ship = ship_from_hull(hull, grid, method=sections_method)
     vertical, lateral = METHODS[method]
-    return strip_model(ship, vertical=vertical, lateral=lateral, roll_damping=roll_damping)
+    return strip_model(ship, vertical=vertical, lateral=lateral, roll_damping=roll_damping,
+                       transom=transom)
 
 
-def _table_model(hull, omega, heading, speed, omega_e, method, sections_method, roll_damping):
+def _table_model(hull, omega, heading, speed, omega_e, method, sections_method, roll_damping,
+                 transom=False):
     lo, hi = encounter_range(omega, heading, speed, hull.g, getattr(hull, "depth", math.inf))
     lo = min(lo, float(omega.min()), float(omega_e.min()) if omega_e is not None else lo)
     hi = max(hi, float(omega.max()), float(omega_e.max()) if omega_e is not None else hi)
     return strip_model_for(hull, method, (0.98 * lo, 1.02 * hi), sections_method=sections_method,
-                           roll_damping=roll_damping)
+                           roll_damping=roll_damping, transom=transom)
 
 
 def rao_table(hull, omega=None, heading_deg=None, speed=None, method: str = "stf",
               sections_method: str = "auto", roll_damping="hull",
-              wave_amplitude: float | None = None):
-    """RAO Dataset (see rao.solve_rao) of `hull` on the given or default grids."""
+              wave_amplitude: float | None = None, transom: bool = False):
+    """RAO Dataset (see rao.solve_rao) of `hull` on the given or default grids
+    (`transom`: STF transom end terms, see strip_model_for)."""
     hull = _load(hull)
     d = default_grids(hull)
     omega = d["omega"] if omega is None else _grid(omega, "omega", positive=True)
     heading = d["heading_deg"] if heading_deg is None else _grid(heading_deg, "heading_deg")
     speed = d["speed"] if speed is None else _grid(speed, "speed")
     model = _table_model(hull, omega, heading, speed, None, method, sections_method,
-                         roll_damping)
+                         roll_damping, transom)
     return solve_rao(model, omega, heading, speed, wave_amplitude=wave_amplitude)
 
 
 def hydro_database(hull, omega_e=None, omega=None, heading_deg=None, speed=None,
                    method: str = "stf", sections_method: str = "auto",
-                   roll_damping="hull", model: StripModel | None = None) -> HydroDatabase:
+                   roll_damping="hull", model: StripModel | None = None,
+                   transom: bool = False) -> HydroDatabase:
     """The HydroDatabase of `hull` by strip theory (method "stf": STF heave-pitch and
     Tasai N.S.M. sway-yaw-roll; "osm": ordinary strip method for both).
 
@@ -128,7 +135,9 @@ def hydro_database(hull, omega_e=None, omega=None, heading_deg=None, speed=None,
     speed-restoring terms -C/we^2, as coefficients of U and U^2), their we -> inf limits,
     the excitation table (speed, heading, omega, dof), hydrostatic restoring and the
     rigid-body mass matrix about the origin, the viscous roll damping (linear, in
-    viscous_damping[3, 3]) and its quadratic coefficient.
+    viscous_damping[3, 3]) and its quadratic coefficient. `transom`: STF's transom end
+    terms (ignored when `model` is given: the model carries its own choice). With them the
+    U-damping B1 keeps a non-zero we -> inf limit (U a_A(inf) at the transom).
     """
     hull = _load(hull)
     d = default_grids(hull)
@@ -142,7 +151,7 @@ def hydro_database(hull, omega_e=None, omega=None, heading_deg=None, speed=None,
         omega_e = _grid(omega_e, "omega_e", positive=True)
     if model is None:
         model = _table_model(hull, omega, heading, speed, omega_e, method, sections_method,
-                             roll_damping)
+                             roll_damping, transom)
     rad = model.radiation(omega_e)
     exc, _ = model.excitation(omega, heading, speed)
     visc = np.zeros((6, 6))
@@ -157,7 +166,8 @@ def hydro_database(hull, omega_e=None, omega=None, heading_deg=None, speed=None,
         added_mass_inf=model.added_mass_inf(), omega=omega, heading_deg=heading,
         speed=speed, excitation=exc, viscous_damping=visc, quadratic_roll_damping=quad,
         source=(f"seakeep strip theory: heave-pitch {model.vertical}, sway-yaw-roll "
-                f"{model.lateral}; {model.ship.source}; surge added mass (Soding) "
+                f"{model.lateral}{', STF transom terms' if model.transom else ''}; "
+                f"{model.ship.source}; surge added mass (Soding) "
                 f"{model.surge_added_mass:.4g} kg; viscous roll: "
                 f"{model.viscous.source if model.viscous else 'none'}"),
     )

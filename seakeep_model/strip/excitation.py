@@ -22,6 +22,13 @@ on (a + b/(i we)) v. Integrated along the hull (ends vanish):
   roll   F4 = -int (i we a24 + b24) v dx   (DESIGN roll; a24 = m' l_eta about O1).
 The i we factor is the earth-frame i w acceleration plus Tasai's -V v dm'/dx term after
 integration by parts (the w*we of his eqs 3.13-3.20). E0 = exp(-i k x cos mu).
+
+Transom (`transom=True`, STF/N.S.M. only): the end term of the same integration by parts,
+-U [Z v]_{x_A}^{x_F} = +U Z_A v_A at the aft section (pointed bow), Z = a + b/(i we):
+  F_T = U P Z_A v_A,   v_A = (w_down, v_y, 0) of the aft section,
+i.e. heave U Z33_A w_A, pitch -x_A U Z33_A w_A, sway U Z22_A v_A, yaw x_A U Z22_A v_A,
+roll -U (a24_A + b24_A/(i we)) v_A (P, Z as in radiation.transom_terms; the radiation
+transom force is -U P Z_A V_A with the body's V_A, so the pair acts on V - v).
 Deep-water particle kinematics (exp(-kz)); finite depth only changes k here (an
 approximation, fair for k h > 1).
 """
@@ -31,6 +38,7 @@ from __future__ import annotations
 import numpy as np
 
 from seakeep_model.errors import SeakeepError
+from seakeep_model.strip.radiation import check_transom
 from seakeep_model.strip.ship import StripShip, station_weights
 
 
@@ -104,14 +112,15 @@ def _safe(we: np.ndarray, floor: float) -> np.ndarray:
 
 def excitation(ship: StripShip, omega: np.ndarray, heading_deg: np.ndarray,
                speed: np.ndarray, vertical: str = "stf", lateral: str = "nsm",
-               we_floor: float = 1e-3) -> tuple[np.ndarray, np.ndarray]:
+               we_floor: float = 1e-3, transom: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """Complex wave excitation per unit wave amplitude, (S, H, W, 6), and omega_e (S, H, W).
 
     omega: (W,) wave frequencies, rad/s > 0; heading_deg: (H,) mu, deg; speed: (S,) m/s.
     vertical "osm" | "stf", lateral "osm" | "nsm" | "stf" choose the speed terms of the
     pitch and yaw diffraction moments. |we| below `we_floor` (rad/s) is raised to it in
-    the U/(i we) terms.
+    the U/(i we) terms. transom: add the STF end term at the aft station (module doc).
     """
+    check_transom(transom, vertical, lateral)
     omega = np.asarray(omega, dtype=float)
     mu = np.deg2rad(np.asarray(heading_deg, dtype=float))
     speed = np.asarray(speed, dtype=float)
@@ -168,4 +177,16 @@ def excitation(ship: StripShip, omega: np.ndarray, heading_deg: np.ndarray,
         f[..., 4] += -u / (1j * wes) * integ(sec["b33"] * wd)
     if lateral in ("nsm", "stf"):
         f[..., 5] += u / (1j * wes) * integ(sec["b22"] * vy)
+    if transom:
+        zi = 1.0 / (1j * wes)
+        z33 = sec["a33"][0] + sec["b33"][0] * zi                       # (S, H, W)
+        z22 = sec["a22"][0] + sec["b22"][0] * zi
+        z42 = -(sec["a24"][0] + sec["b24"][0] * zi)
+        xa = float(x[0])
+        heave, lateral_v = u * z33 * w_down[0][None], u * v_y[0][None]
+        f[..., 2] += heave
+        f[..., 4] += -xa * heave
+        f[..., 1] += z22 * lateral_v
+        f[..., 5] += xa * z22 * lateral_v
+        f[..., 3] += z42 * lateral_v
     return f, we

@@ -20,6 +20,7 @@ from seakeep_model.strip.radiation import (
     LATERAL_METHODS,
     VERTICAL_METHODS,
     Radiation,
+    check_transom,
     infinite_frequency_added_mass,
     radiation_coefficients,
 )
@@ -43,6 +44,7 @@ class StripModel:
     lateral: str = "nsm"
     surge_added_mass: float = 0.0
     viscous: ViscousRoll | None = None
+    transom: bool = False   # STF transom end terms at the aft station (radiation, excitation)
 
     @property
     def weights(self) -> np.ndarray:
@@ -53,7 +55,7 @@ class StripModel:
         we = _safe(np.asarray(omega_e, dtype=float).reshape(-1), WE_FLOOR)
         sec = self.ship.table.at(we)
         rad = radiation_coefficients(self.ship.x, self.weights, sec, we, self.vertical,
-                                     self.lateral)
+                                     self.lateral, transom=self.transom)
         rad.added_mass[0, :, 0, 0] = self.surge_added_mass
         return rad
 
@@ -83,7 +85,7 @@ class StripModel:
                    speed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(S, H, W, 6) complex excitation per unit amplitude and omega_e (S, H, W)."""
         return excitation(self.ship, omega, heading_deg, speed, self.vertical, self.lateral,
-                          we_floor=WE_FLOOR)
+                          we_floor=WE_FLOOR, transom=self.transom)
 
     def mass_matrix(self) -> np.ndarray:
         return self.ship.mass_matrix()
@@ -99,16 +101,20 @@ class StripModel:
 
 
 def strip_model(ship: StripShip, vertical: str = "stf", lateral: str = "nsm",
-                roll_damping: object | None = "hull") -> StripModel:
+                roll_damping: object | None = "hull", transom: bool = False) -> StripModel:
     """A StripModel with Soding's surge added mass and the viscous roll damping of
     `roll_damping` (a RollDamping-like object, None for potential damping only, or "hull"
-    for the ship's own [roll_damping] table)."""
+    for the ship's own [roll_damping] table); `transom` adds STF's transom end terms
+    (STF / N.S.M. only; the viscous roll damping is calibrated at zero speed, unaffected)."""
     if vertical not in VERTICAL_METHODS:
         raise SeakeepError(f"heave-pitch method '{vertical}': expected one of {VERTICAL_METHODS}")
     if lateral not in LATERAL_METHODS:
         raise SeakeepError(f"sway-yaw-roll method '{lateral}': expected one of {LATERAL_METHODS}")
+    check_transom(transom, vertical, lateral)
+    transom = bool(transom)
     a11 = soding_surge_added_mass(ship.rho, ship.mass / ship.rho, ship.ship_length)
-    base = StripModel(ship=ship, vertical=vertical, lateral=lateral, surge_added_mass=a11)
+    base = StripModel(ship=ship, vertical=vertical, lateral=lateral, surge_added_mass=a11,
+                      transom=transom)
     spec = ship.roll_damping if isinstance(roll_damping, str) and roll_damping == "hull" \
         else roll_damping
     if spec is None:
@@ -125,4 +131,4 @@ def strip_model(ship: StripShip, vertical: str = "stf", lateral: str = "nsm",
     visc = viscous_roll(spec, float(ship.restoring[3, 3]), inertia_at, damping_at,
                         geometry={"cog": ship.cog, "sigma": sigma}, rho=ship.rho)
     return StripModel(ship=ship, vertical=vertical, lateral=lateral, surge_added_mass=a11,
-                      viscous=visc)
+                      viscous=visc, transom=transom)

@@ -11,7 +11,8 @@ V = (d/dt - U d/dx) s. Its 2-D force per unit length is
                                       f = -(d/dt - U d/dx)[(a + b/(i we)) V]
 
 Integrating along the hull with the sectional force vanishing at both ends
-([U a V]_ends = 0; STF's transom terms are NOT implemented) gives the matrices below.
+([U a V]_ends = 0) gives the matrices below; with `transom=True` the STF end term at the
+aft section x_A is added (`transom_terms`; the bow is taken as pointed).
 Speed-proportional restoring terms (e.g. OSM heave C35 = U int b33) are folded into the
 added mass as -C/we^2, so that everything fits A(we, U) = A0 + U A1 + U^2 A2 and
 B(we, U) = B0 + U B1 + U^2 B2 of the HydroDatabase.
@@ -61,18 +62,20 @@ class Radiation:
 
 def radiation_coefficients(x: np.ndarray, weights: np.ndarray, sec: dict[str, np.ndarray],
                            omega_e: np.ndarray, vertical: str = "stf",
-                           lateral: str = "nsm") -> Radiation:
+                           lateral: str = "nsm", transom: bool = False) -> Radiation:
     """Global radiation coefficients about the origin from sectional arrays.
 
     x, weights: (S,) stations (m) and quadrature weights; sec: dict of (S, N) sectional
     coefficients at the N encounter frequencies omega_e (rad/s, != 0) with keys a33, b33,
     a22, b22, a44, b44, a24, b24 (signs of seakeep_model.sections); vertical: "osm" | "stf";
-    lateral: "osm" | "nsm" | "stf" ("stf" is "nsm"). Surge entries are left zero.
+    lateral: "osm" | "nsm" | "stf" ("stf" is "nsm"); transom: add STF's end terms at the
+    aft station x[0] (`transom_terms`; STF/N.S.M. only). Surge entries are left zero.
     """
     if vertical not in VERTICAL_METHODS:
         raise SeakeepError(f"heave-pitch method '{vertical}': expected one of {VERTICAL_METHODS}")
     if lateral not in LATERAL_METHODS:
         raise SeakeepError(f"sway-yaw-roll method '{lateral}': expected one of {LATERAL_METHODS}")
+    check_transom(transom, vertical, lateral)
     we = np.asarray(omega_e, dtype=float)
     if np.any(we == 0) or not np.all(np.isfinite(we)):
         raise SeakeepError("radiation coefficients: encounter frequencies must be finite and != 0")
@@ -126,6 +129,85 @@ def radiation_coefficients(x: np.ndarray, weights: np.ndarray, sec: dict[str, np
         b[2, :, 5, 5] = sb * inv2            # a22 (N.S.M.) += V^2/we^2 int N
         a[1, :, 5, 1] = -sb * inv2           # c23 (N.S.M.) = V int N
         a[1, :, 5, 3] = -rb * inv2           # b23 (N.S.M.) = V int N(l - O1G)
+    if transom:
+        end = transom_terms(float(x[0]), {k: v[0] for k, v in sec.items()}, we)
+        a += end.added_mass
+        b += end.damping
+    return Radiation(added_mass=a, damping=b)
+
+
+def check_transom(transom: object, vertical: str, lateral: str) -> None:
+    """SeakeepError unless `transom` is a bool, and True only with STF/N.S.M. methods."""
+    if not isinstance(transom, (bool, np.bool_)):
+        raise SeakeepError(f"transom option {transom!r}: expected True or False")
+    if transom and (vertical == "osm" or lateral == "osm"):
+        raise SeakeepError("transom terms are defined for the STF / N.S.M. strip method only "
+                           f"(got heave-pitch '{vertical}', sway-yaw-roll '{lateral}')")
+
+
+def transom_local(sec_a: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """(a, b) (N, 3, 3) of the aft section in the local coordinates (vertical s3 down,
+    lateral s2 starboard, roll about the waterline point): DESIGN signs, so the sway-roll
+    coupling is -a24 / -b24 of seakeep_model.sections."""
+    n = np.asarray(sec_a["a33"]).shape[0]
+    loc = []
+    for k in ("a", "b"):
+        m = np.zeros((n, 3, 3))
+        m[:, 0, 0] = sec_a[f"{k}33"]
+        m[:, 1, 1] = sec_a[f"{k}22"]
+        m[:, 1, 2] = m[:, 2, 1] = -np.asarray(sec_a[f"{k}24"])
+        m[:, 2, 2] = sec_a[f"{k}44"]
+        loc.append(m)
+    return loc[0], loc[1]
+
+
+def transom_lever(x_a: float) -> np.ndarray:
+    """(6, 3) P: generalised force of a local (vertical, lateral, roll) sectional force at
+    x_A; its transpose gives the local displacement (s3, s2, roll) = P^T eta."""
+    p = np.zeros((6, 3))
+    p[2, 0], p[4, 0] = 1.0, -x_a        # heave, pitch (bow-up) of a downward force
+    p[1, 1], p[5, 1] = 1.0, x_a         # sway, yaw (bow-to-starboard) of a lateral force
+    p[3, 2] = 1.0                       # roll
+    return p
+
+
+def transom_terms(x_a: float, sec_a: dict[str, np.ndarray], omega_e: np.ndarray) -> Radiation:
+    """STF (1970) transom end terms of the radiation coefficients, by powers of U.
+
+    x_a: x of the aft (transom) section, m; sec_a: its sectional coefficients, (N,) each;
+    omega_e: (N,) rad/s != 0. Derivation: with the N.S.M./STF sectional force
+    f = -(d/dt - U d/dx)[Z V], Z = a + b/(i we) (3x3 local), integrating U d/dx[Z V] over
+    the hull leaves -U [Z V]_{x_A}^{x_F} = +U Z_A V_A (pointed bow): the hull is pushed
+    by the rate U Z_A V_A at which the added momentum of the strips leaves it into the wake.
+    The transom's relative velocity is V_A = i we P^T eta + U D eta (D eta = (eta5, -eta6,
+    0): -U d/dx of the local displacement), so F = -K eta with the rank-one-per-mode
+    K = U P Z_A (i we P^T + U D) = -we^2 A_T + i we B_T:
+
+        A_T = -(U / we^2) P b_A P^T - (U^2 / we^2) P a_A D
+        B_T =   U P a_A P^T        - (U^2 / we^2) P b_A D
+
+    e.g. A33 += -U b33_A/we^2, B33 += U a33_A, A35 += U x_A b33_A/we^2 - U^2 a33_A/we^2,
+    B35 += -U x_A a33_A - U^2 b33_A/we^2, A53 += U x_A b33_A/we^2, B53 += -U x_A a33_A,
+    A55 += -U x_A^2 b33_A/we^2 + U^2 x_A a33_A/we^2, B55 += U x_A^2 a33_A + U^2 x_A b33_A/we^2:
+    STF's Table of heave-pitch coefficients, whose heave/pitch signs (z up, pitch bow-down)
+    equal DESIGN's (both flip together). Sway-yaw-roll likewise with a22, a24, a44 (yaw
+    terms = pitch terms with x_A -> -x_A, e.g. A26 += -U x_A b22_A/we^2 + U^2 a22_A/we^2).
+    """
+    we = np.asarray(omega_e, dtype=float)
+    n = we.shape[0]
+    a_loc, b_loc = transom_local(sec_a)
+    p = transom_lever(x_a)
+    d = np.zeros((3, 6))
+    d[0, 4], d[1, 5] = 1.0, -1.0
+    inv2 = (1.0 / we**2)[:, None, None]
+    pap = p @ a_loc @ p.T
+    pbp = p @ b_loc @ p.T
+    a = np.zeros((3, n, 6, 6))
+    b = np.zeros((3, n, 6, 6))
+    a[1] = -pbp * inv2
+    b[1] = pap
+    a[2] = -(p @ a_loc @ d) * inv2
+    b[2] = -(p @ b_loc @ d) * inv2
     return Radiation(added_mass=a, damping=b)
 
 
