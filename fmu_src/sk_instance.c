@@ -249,15 +249,34 @@ static int all_finite(const double *a, int n)
     return 1;
 }
 
+/* internals and outputs at the current (time, x, u, p); s->dirty: 1 all stale, 2 outputs
+ * current but not the derivatives (evaluated only when asked for: a co-simulation step
+ * needs the outputs, and the derivatives cost one more evaluation of the model), 0 none */
+static int update_outputs(sk_instance *s)
+{
+    const sk_model *m = s->m;
+    if (s->dirty != 1) return SK_OK;
+    fill(s, s->time);
+    if (call(s, &m->out, s->v, s->v + OFF_Y(m)))
+        return error(s, "model evaluation failed at t = %g s", s->time);
+    if (!all_finite(s->v + OFF_Y(m), m->ny))
+        return error(s, "model evaluation gave NaN or Inf at t = %g s", s->time);
+    s->dirty = 2;
+    return SK_OK;
+}
+
 /* internals, derivatives and outputs at the current (time, x, u, p) */
 static int update(sk_instance *s)
 {
     const sk_model *m = s->m;
+    int st;
     if (!s->dirty) return SK_OK;
+    st = update_outputs(s);
+    if (st != SK_OK) return st;
     fill(s, s->time);
-    if (call(s, &m->ode, s->v + OFF_X(m), s->v + OFF_DX(m)) || call(s, &m->out, s->v, s->v + OFF_Y(m)))
+    if (call(s, &m->ode, s->v + OFF_X(m), s->v + OFF_DX(m)))
         return error(s, "model evaluation failed at t = %g s", s->time);
-    if (!all_finite(s->v + OFF_DX(m), m->nx) || !all_finite(s->v + OFF_Y(m), m->ny))
+    if (!all_finite(s->v + OFF_DX(m), m->nx))
         return error(s, "model evaluation gave NaN or Inf at t = %g s", s->time);
     s->dirty = 0;
     return SK_OK;
@@ -302,7 +321,7 @@ int sk_get(sk_instance *s, const char *fn, unsigned int vr, int type, double *va
         return error(s, "%s: variable '%s' (value reference %u) is %s, not %s", fn, var->name,
                      vr, TYPE_NAME[var->type], TYPE_NAME[type]);
     if (s->state != SK_S_INSTANTIATED && s->state != SK_S_ERROR) {
-        st = update(s);
+        st = var->local == SK_L_DERIVATIVE ? update(s) : update_outputs(s);
         if (st != SK_OK) return st;
     }
     *value = s->v[var->offset];
@@ -531,7 +550,7 @@ int sk_do_step(sk_instance *s, double t, double h)
     }
     s->time = tt + h;
     s->dirty = 1;
-    return update(s);
+    return update_outputs(s);
 }
 
 /* ---- state save / restore ------------------------------------------------------------- */
