@@ -237,7 +237,9 @@ def test_transom_radiation_and_excitation_cancel_for_a_ship_riding_long_waves(bo
         k_t = -we[0, 0, 0] ** 2 * da[0] + 1j * we[0, 0, 0] * db[0]
         residual = f_t - k_t @ eta               # F_T(exc) + F_T(rad) = F_T - K_T eta
         rel = np.abs(residual[[2, 4]]) / np.abs(f_t[[2, 4]])
-        assert np.all(rel < 2 * k * t)           # leading error: Smith factor 1 - kT
+        # leading errors: the Smith factor exp(-kT) ~ 1 - kT and the rigid-body fit of the wave
+        # at the transom, (k x_A)^2/2 (< kT for w <= 0.1 here): bound 2 kT
+        assert np.all(rel < 2 * k * t)
 
 
 def test_bad_transom_option_is_a_seakeep_error(box):
