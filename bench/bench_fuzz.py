@@ -34,12 +34,10 @@ from test_fmu_shared import synthetic_fmus  # noqa: E402
 from test_robustness_shared import (  # noqa: E402
     FUZZ_SRC,
     SANITIZE,
+    _generated_objects,
     build_driver,
     parse_summary,
-    unpack_sources,
 )
-
-from build_fmu.build import FMU_SRC  # noqa: E402
 
 
 def fuzz(exe: Path, calls: int, seeds: int) -> list[dict]:
@@ -81,9 +79,8 @@ def libfuzzer(fmus, work: Path, seconds: int) -> dict:
     clang = shutil.which("clang") or shutil.which("clang-14")
     if not clang:
         return {"skipped": "no clang (apt-get install clang-14 libfuzzer-14-dev)"}
-    s2, s3 = unpack_sources(fmus, work)
-    hand = sorted(f.name for f in s2.glob("*.c") if (FMU_SRC / f.name).exists())
-    objs = sorted(str(p) for p in work.glob("*.c.o"))
+    s2, s3, hand, objs = _generated_objects(str(fmus[2]), str(fmus[3]))
+    work.mkdir(parents=True, exist_ok=True)
     exe = work / "sk_libfuzz"
     res = subprocess.run([clang, "-std=c99", "-g", "-O1", "-fsanitize=fuzzer,address,undefined",
                           *SANITIZE[1:], "-fsanitize=float-cast-overflow", "-DSK_LIBFUZZER",
@@ -121,7 +118,7 @@ def run(calls: int = 100_000, seeds: int = 3, cycles: int = 1000, n_threads: int
         tsan = build_driver(fmus, work / "tsan", "sk_stress", sanitize=False,
                             extra=("-fsanitize=thread",))
         report["threads"] = threads(tsan, n_threads)
-        report["libfuzzer"] = libfuzzer(fmus, work / "asan", libfuzzer_seconds) \
+        report["libfuzzer"] = libfuzzer(fmus, work / "libfuzzer", libfuzzer_seconds) \
             if libfuzzer_seconds > 0 else {"skipped": "--libfuzzer-seconds 0"}
     return report
 

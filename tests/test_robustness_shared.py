@@ -4,8 +4,11 @@ synthetic FMUs (fmi2.c and fmi3.c over the same model_data.c), with sanitizers."
 
 from __future__ import annotations
 
+import atexit
+import functools
 import shutil
 import subprocess
+import tempfile
 import zipfile
 from pathlib import Path
 
@@ -38,18 +41,30 @@ def unpack_sources(fmus: dict[int, str], out: Path) -> tuple[Path, Path]:
     return dirs[0], dirs[1]
 
 
+@functools.cache
+def _generated_objects(fmu2: str, fmu3: str) -> tuple[Path, Path, tuple[str, ...],
+                                                      tuple[str, ...]]:
+    """Unpacked sources and the plain -O1 objects of the generated model code (large), once
+    per process: (s2, s3, hand-written file names, object paths)."""
+    out = Path(tempfile.mkdtemp(prefix="seakeep_robustness_"))
+    atexit.register(shutil.rmtree, out, True)
+    s2, s3 = unpack_sources({2: fmu2, 3: fmu3}, out)
+    hand = tuple(sorted(f.name for f in s2.glob("*.c") if (FMU_SRC / f.name).exists()))
+    objs = []
+    for f in sorted(f.name for f in s2.glob("*.c") if f.name not in hand):
+        obj = out / (f + ".o")
+        _run(["gcc", "-std=c99", "-O1", "-w", "-fPIC", "-c", str(s2 / f), "-o", str(obj)])
+        objs.append(str(obj))
+    return s2, s3, hand, tuple(objs)
+
+
 def build_driver(fmus: dict[int, str], out: Path, driver: str, *, sanitize: bool = True,
                  extra: tuple[str, ...] = ()) -> Path:
-    """Compile fmu_src/fuzz/<driver>.c with both FMI versions' wrappers and the core of the
-    packaged sources; the generated model code is compiled plain (-O1, it is large)."""
-    s2, s3 = unpack_sources(fmus, out)
-    hand = sorted(f.name for f in s2.glob("*.c") if (FMU_SRC / f.name).exists())
-    objs = []
-    for f in sorted(f.name for f in s2.glob("*.c") if f.name not in hand):   # generated
-        obj = out / (f + ".o")
-        if not obj.exists():
-            _run(["gcc", "-std=c99", "-O1", "-w", "-fPIC", "-c", str(s2 / f), "-o", str(obj)])
-        objs.append(str(obj))
+    """Compile fmu_src/fuzz/<driver>.c with both FMI versions' wrappers and the hand-written
+    core of the packaged sources (sanitizers by default) into out/<driver>; the generated
+    model code is compiled once per process, plain."""
+    s2, s3, hand, objs = _generated_objects(str(fmus[2]), str(fmus[3]))
+    out.mkdir(parents=True, exist_ok=True)
     exe = out / driver
     flags = list(SANITIZE) if sanitize else []
     _run(["gcc", "-std=c99", "-g", "-O1", "-Wall", "-Wextra", "-Werror", *flags, *extra,
