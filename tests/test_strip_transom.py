@@ -16,7 +16,7 @@ import pytest
 
 from seakeep_model.cli import main
 from seakeep_model.errors import SeakeepError
-from seakeep_model.strip.build import rao_table, strip_model_for
+from seakeep_model.strip.build import hydro_database, rao_table, strip_model_for
 from seakeep_model.strip.model import strip_model
 from seakeep_model.strip.rao import solve_rao
 
@@ -253,6 +253,8 @@ def test_bad_transom_option_is_a_seakeep_error(box):
         rao_table("wigley", omega=[0.5], heading_deg=[180.0], speed=[1.0], transom="on")
     with pytest.raises(SeakeepError, match="STF"):
         strip_model_for("wigley", "osm", (0.3, 3.0), transom=True)
+    with pytest.raises(SeakeepError, match="given model has transom=False"):
+        hydro_database("transom_box", model=box[0], transom=True)
 
 
 def test_cli_transom_flag(capsys):

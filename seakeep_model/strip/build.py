@@ -136,7 +136,8 @@ def hydro_database(hull, omega_e=None, omega=None, heading_deg=None, speed=None,
     the excitation table (speed, heading, omega, dof), hydrostatic restoring and the
     rigid-body mass matrix about the origin, the viscous roll damping (linear, in
     viscous_damping[3, 3]) and its quadratic coefficient. `transom`: STF's transom end
-    terms (ignored when `model` is given: the model carries its own choice). With them the
+    terms (with `model` given, the model's own choice is used; transom=True with a model
+    built without them is a SeakeepError). With them the
     U-damping B1 keeps a non-zero we -> inf limit (U a_A(inf) at the transom).
     """
     hull = _load(hull)
@@ -152,6 +153,9 @@ def hydro_database(hull, omega_e=None, omega=None, heading_deg=None, speed=None,
     if model is None:
         model = _table_model(hull, omega, heading, speed, omega_e, method, sections_method,
                              roll_damping, transom)
+    elif transom is not False and transom != model.transom:
+        raise SeakeepError(f"hydro_database: transom={transom!r} but the given model has "
+                           f"transom={model.transom}")
     rad = model.radiation(omega_e)
     exc, _ = model.excitation(omega, heading, speed)
     visc = np.zeros((6, 6))
