@@ -153,16 +153,17 @@ def test_bad_inputs_are_refused():
 
 # ---- the flared hull ------------------------------------------------------------------
 AMPLITUDE = 0.5    # m
+SMALL = 0.05       # m: GM variation below the 4 zeta threshold
 RATIOS = (1.7, 2.0, 2.3)
 
 
 @pytest.fixture(scope="module")
 def flared_map():
-    """Head seas, wave length = ship length (w = 0.785 rad/s), a = 0.5 m; the ratio
+    """Head seas, wave length = ship length (w = 0.785 rad/s), a = 0.05 and 0.5 m; the ratio
     w_e / w_roll set by the speed (vary='speed': 5.0, 8.1, 11.2 m/s)."""
     hull = flared_hull(extinction=(0.04, 0.2))
     nl = build_nonlinear(hull, NonlinearOptions(sections_method="lewis", n_coarse=10))
-    ds = parametric_roll_map(nl.model, RATIOS, [AMPLITUDE], vary="speed", n_steps=32)
+    ds = parametric_roll_map(nl.model, RATIOS, [SMALL, AMPLITUDE], vary="speed", n_steps=32)
     return nl, ds
 
 
@@ -171,7 +172,7 @@ def _roll_run(nl, ds, ratio, periods=12):
     with a roll-rate disturbance; per-period peaks of |roll|."""
     m = nl.model
     j = RATIOS.index(ratio)
-    x0 = ds.orbit.isel(amplitude=0, ratio=j).values.copy()
+    x0 = ds.orbit.sel(amplitude=AMPLITUDE).isel(ratio=j).values.copy()
     x0[m.index("states", "velocity.roll")] = 0.01 * nl.info["roll_natural_frequency"]
     period = 2 * math.pi / float(ds.omega_e[j])
     run = simulate(m, periods * period, period / 40, x0=x0, speed=float(ds.speed[j]),
@@ -185,18 +186,31 @@ def _roll_run(nl, ds, ratio, periods=12):
 
 
 def test_flared_hull_map_unstable_only_near_twice_the_roll_frequency(flared_map):
-    """Parametric roll appears at w_e = 2 w_roll (principal resonance: real multiplier < -1,
-    the roll period is twice the encounter period) and not at 1.7 or 2.3 (a complex pair of
-    modulus sqrt(det) = exp(-B1 T / 2 I'), the damping alone)."""
+    """a = 0.5 m: parametric roll appears at w_e = 2 w_roll (principal resonance: real
+    multiplier < -1, the roll period is twice the encounter period) and not at 1.7 or 2.3 (a
+    complex pair of modulus sqrt(det) = exp(-B1 T / 2 I'), the damping alone). a = 0.05 m:
+    stable at 2.0 too, the GM variation h = range / (2 GM) is below the Mathieu damping
+    threshold 4 zeta (zeta = a_ext / pi = 0.0127 of critical)."""
     nl, ds = flared_map
-    mu = ds.max_multiplier.values[0]
-    assert list(ds.unstable.values[0]) == [False, True, False]
-    assert mu[1] > 1.05
-    assert ds.multiplier_real.values[0, 1] < -1.0 and ds.multiplier_imag.values[0, 1] == 0.0
+    big, small = ds.sel(amplitude=AMPLITUDE), ds.sel(amplitude=SMALL)
+    assert list(big.unstable.values) == [False, True, False]
+    assert not small.unstable.values.any()
+    assert float(big.max_multiplier[1]) > 1.05
+    assert float(big.multiplier_real[1]) < -1.0 and float(big.multiplier_imag[1]) == 0.0
     # the GM variation that drives it: > 40 % of GM0 peak to peak at 8 m/s (heave-pitch near
-    # resonance), a few % at 5 m/s
+    # resonance), a few % at 5 m/s; at 0.05 m below the threshold
     gm0 = nl.info["gm0"]
-    assert ds.gm_range.values[0, 1] > 0.4 * gm0 > ds.gm_range.values[0, 0]
+    zeta = ds.attrs["roll_damping_ratio"]
+    assert zeta == pytest.approx(0.04 / math.pi, rel=1e-6)
+    assert float(big.gm_range[1]) > 0.4 * gm0 > float(big.gm_range[0])
+    assert float(small.gm_range[1]) / (2 * gm0) < 4 * zeta < float(big.gm_range[1]) / (2 * gm0)
+    # off the tongue the multiplier is the damping alone: |mu| = exp(-zeta w_roll T_e)
+    w_roll = nl.info["roll_natural_frequency"]
+    for j in (0, 2):
+        t_e = 2 * math.pi / float(ds.omega_e[j])
+        # B1 = 2 zeta I' w_roll: |mu|^2 = det = exp(-B1 T / I') (RK4 error 1e-4)
+        assert float(big.max_multiplier[j]) == pytest.approx(math.exp(-zeta * w_roll * t_e),
+                                                             rel=1e-4)
 
 
 def test_flared_hull_floquet_orbit_properties(flared_map):
@@ -210,7 +224,7 @@ def test_flared_hull_floquet_orbit_properties(flared_map):
     solver = FloquetSolver(m, n_steps=32)
     res = solver.solve({"wave.amplitude": AMPLITUDE, "wave.omega": float(ds.wave_omega[j]),
                         "ship.speed": float(ds.speed[j]), "wave.heading": 180.0},
-                       x_guess=ds.orbit.isel(amplitude=0, ratio=j).values)
+                       x_guess=ds.orbit.sel(amplitude=AMPLITUDE).isel(ratio=j).values)
     assert res.iterations == 0 and res.residual < 1e-9
     assert res.roll_coupling < 1e-12
     p = m.defaults("parameters")
@@ -223,7 +237,8 @@ def test_flared_hull_floquet_orbit_properties(flared_map):
     # the mechanical block's multipliers are the union of the roll and heave-pitch ones
     union = np.sort_complex(np.concatenate([heave_pitch, res.roll_multipliers]))
     assert np.allclose(np.sort_complex(res.multipliers), union, atol=1e-9)
-    assert res.max_roll_multiplier == pytest.approx(float(ds.max_multiplier[0, j]), rel=1e-9)
+    assert res.max_roll_multiplier == pytest.approx(
+        float(ds.max_multiplier.sel(amplitude=AMPLITUDE)[j]), rel=1e-9)
 
 
 @pytest.mark.parametrize("ratio", [2.0, 1.7])
@@ -237,7 +252,7 @@ def test_flared_hull_time_domain_growth_matches_multiplier(flared_map, ratio):
     nl, ds = flared_map
     peaks, heave = _roll_run(nl, ds, ratio)
     per_period = (peaks[11] / peaks[4]) ** (1 / 7)
-    mu = float(ds.max_multiplier[0, RATIOS.index(ratio)])
+    mu = float(ds.max_multiplier.sel(amplitude=AMPLITUDE)[RATIOS.index(ratio)])
     assert per_period == pytest.approx(mu, rel=0.015)
     assert (peaks[11] > 2 * peaks[0]) if ratio == 2.0 else (peaks[11] < 0.7 * peaks[0])
     assert np.max(np.abs(heave)) < 5e-3

@@ -331,7 +331,8 @@ def parametric_roll_map(model, ratios: Sequence[float], amplitudes: Sequence[flo
     with max_multiplier (max |mu| of roll), growth_rate (1/s), multiplier_real/imag (of the
     largest roll multiplier), unstable (bool), heave_range and pitch_range (max - min along the
     orbit, m / rad), orbit (the state on the orbit at phase 0, over a "state" dimension named
-    by the model's states), gm_range (max - min of the output roll.gm if the model has it, m), and
+    by the model's states), gm_range and gm_mean (max - min and mean over the period of the
+    output roll.gm if the model has it, m), and
     coordinates omega_e, wave_omega, speed, roll_frequency along ratio. Points where Newton
     fails are NaN.
     """
@@ -364,7 +365,7 @@ def parametric_roll_map(model, ratios: Sequence[float], amplitudes: Sequence[flo
     shape = (amps.size, ratios.size)
     fields = {n: np.full(shape, np.nan) for n in (
         "max_multiplier", "growth_rate", "multiplier_real", "multiplier_imag", "heave_range",
-        "pitch_range", "gm_range")}
+        "pitch_range", "gm_range", "gm_mean")}
     coords = {n: np.zeros(ratios.size) for n in ("omega_e", "wave_omega", "speed",
                                                  "roll_frequency")}
     orbit = np.full(shape + (model.nx,), np.nan)
@@ -414,6 +415,7 @@ def parametric_roll_map(model, ratios: Sequence[float], amplitudes: Sequence[flo
             if i_gm is not None:
                 ys = np.asarray(model.out.map(traj.shape[0])(traj.T, res.u, res.p))
                 fields["gm_range"][i, j] = np.ptp(ys[i_gm])
+                fields["gm_mean"][i, j] = np.mean(ys[i_gm][:-1])   # periodic: drop the end
         previous = current
     data = {n: (("amplitude", "ratio"), v) for n, v in fields.items()}
     data["unstable"] = (("amplitude", "ratio"), fields["max_multiplier"] > 1.0)
@@ -425,7 +427,8 @@ def parametric_roll_map(model, ratios: Sequence[float], amplitudes: Sequence[flo
                     roll_frequency_model=w_roll0, n_steps=n_steps)
     units = {"amplitude": "m", "ratio": "1", "omega_e": "rad/s", "wave_omega": "rad/s",
              "speed": "m/s", "roll_frequency": "rad/s", "max_multiplier": "1",
-             "growth_rate": "1/s", "heave_range": "m", "pitch_range": "rad", "gm_range": "m"}
+             "growth_rate": "1/s", "heave_range": "m", "pitch_range": "rad", "gm_range": "m",
+             "gm_mean": "m"}
     for name, unit in units.items():
         ds[name].attrs["units"] = unit
     return ds
