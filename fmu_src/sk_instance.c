@@ -361,7 +361,9 @@ int sk_set(sk_instance *s, const char *fn, unsigned int vr, int type, double val
         if (s->state == SK_S_ERROR) return sk_allowed(s, fn, 0);
         return error(s, "%s: variable '%s' cannot be set in state %s (%s)", fn, var->name,
                      state_name(s->state),
-                     var->causality == SK_C_PARAMETER ? "a fixed parameter" : "a start value");
+                     var->causality != SK_C_PARAMETER ? "a start value"
+                     : var->variability == SK_V_TUNABLE ? "a tunable parameter: not in "
+                       "continuous-time mode" : "a fixed parameter");
     }
     if (!isfinite(value))
         return error(s, "%s: variable '%s': value %g is not finite", fn, var->name, value);
