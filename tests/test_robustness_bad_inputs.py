@@ -150,3 +150,30 @@ def test_every_input_and_parameter_with_bad_values(fmus, version, state):
     # both outcomes occur in numbers in every state (synthetic model: 68 legal / 148 refused
     # before stepping, 50 / 166 in step mode where the fixed parameters are refused)
     assert n_refused > 50 and n_ok > 0
+
+
+def test_tunable_parameter_in_continuous_time_mode_is_refused_as_tunable(fmus):
+    """FMI 2 ME: tunable parameters are set in event mode, not in continuous-time mode; the
+    message says so (it used to call every parameter 'a fixed parameter')."""
+    from fmpy.fmi2 import FMU2Model
+
+    md, unzipped = fmus[2]
+    var = next(v for v in md.modelVariables if v.variability == "tunable")
+    messages: list[str] = []
+    cb = fmi2CallbackFunctions()
+    cb.logger = fmi2CallbackLoggerTYPE(
+        lambda env, name, status, cat, msg: messages.append(msg.decode()))
+    cb.allocateMemory = defaultCallbacks.allocateMemory
+    cb.freeMemory = defaultCallbacks.freeMemory
+    fmu = FMU2Model(guid=md.guid, unzipDirectory=unzipped,
+                    modelIdentifier=md.modelExchange.modelIdentifier, instanceName="me")
+    fmu.instantiate(callbacks=cb)
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.setReal([var.valueReference], [float(var.start)])   # allowed in event mode
+    fmu.enterContinuousTimeMode()
+    with pytest.raises(FMICallException):
+        fmu.setReal([var.valueReference], [float(var.start)])
+    assert any(var.name in m and "tunable parameter" in m for m in messages), messages
+    fmu.freeInstance()
