@@ -55,14 +55,10 @@ table_key = st.sampled_from([(t, k) for t, ks in TABLE_KEYS.items() for k in ks]
 
 
 def known_bug(tk, v) -> bool:
-    """The bugs of the xfail tests below (skipped in the random tests)."""
-    if tk == ("geometry", "n_stations") and isinstance(v, int) and v > 10**7:
-        return True
-    if tk == ("mass", "mass"):
-        return True
-    if tk in (("mass", "gyradius"), ("mass", "inertia")):
-        return True
-    return isinstance(v, float) and 0 < v < 1e-100   # tiny positive g, beam, ...
+    """Values of still-open bugs, skipped in the random tests (none left in parsing: the huge
+    n_stations, huge gyradius/inertia, mass far from the displacement and sub-millimetre or
+    denormal dimensions found here are now HullFileErrors)."""
+    return False
 
 
 def assert_sane(hull) -> None:
@@ -114,43 +110,34 @@ def test_missing_values(drop):
     load_or_error(data)
 
 
-@pytest.mark.xfail(strict=True, reason="seakeep_model/hull echoes an unknown key raw: a key with "
-                   "a newline makes a two-line message (found by the fuzz test above; hull "
-                   "owner to quote keys)")
 def test_unknown_key_with_a_newline_is_one_line():
+    """Found by the fuzz test above: an unknown key was echoed raw (now repr-quoted)."""
     data = tomllib.loads(BOX)
     data["geometry"]["bad\nkey"] = 1.0
     load_or_error(data)
 
 
-@pytest.mark.xfail(strict=True, raises=IndexError,
-                   reason="[geometry] n_stations has no upper limit: 2**63 - 1 escapes as an "
-                   "IndexError from seakeep_model/hull (found by the fuzz test above with more "
-                   "examples; hull owner to bound it)")
 def test_huge_n_stations_is_a_hull_file_error():
+    """Found by the fuzz test: 2**63 - 1 stations escaped as an IndexError (now bounded)."""
     data = tomllib.loads(BOX)
     data["geometry"]["n_stations"] = 2**63 - 1
     load_or_error(data)
 
 
-# found by test_seakeep_hull_cli_one_line_no_traceback (300 examples): values that pass the
-# hull file's checks but break `seakeep hull` with a traceback (hull / CLI owners to fix)
+# found by test_seakeep_hull_cli_one_line_no_traceback (300 examples): values that passed the
+# hull file's checks but broke `seakeep hull` with a traceback (fixed; kept as regressions)
 CLI_BUGS = [
-    pytest.param("ship", "g", 5e-324, marks=pytest.mark.xfail(
-        strict=True, raises=ValueError), id="denormal g: 'y must contain only finite'"),
-    pytest.param("geometry", "beam", 5.8e-234, marks=pytest.mark.xfail(
-        strict=True, raises=ZeroDivisionError), id="tiny beam: 1/0"),
-    pytest.param("mass", "mass", 1.0, marks=pytest.mark.xfail(
-        strict=True, raises=ValueError), id="mass 1 kg << displacement"),
+    pytest.param("ship", "g", 5e-324, id="denormal g (now: g must be >= 0.1)"),
+    pytest.param("geometry", "beam", 5.8e-234, id="tiny beam (now: >= 1 mm)"),
+    pytest.param("mass", "mass", 1.0, id="mass 1 kg << displacement (now: 0.5..2 x)"),
     # a plain slender box (L/B = 82): motion/estimates.py _sectional_added_mass_function
-    pytest.param("geometry", "length", 327.0, marks=pytest.mark.xfail(
-        strict=True, raises=ValueError), id="box 327 x 4 x 1 m: 'y must contain only finite'"),
+    pytest.param("geometry", "length", 327.0,
+                 id="box 327 x 4 x 1 m (pitch frequency above the close-fit range, now held)"),
 ]
 
 
-@pytest.mark.xfail(strict=True, reason="gyradius [1e308]*3 is accepted and gives an infinite "
-                   "inertia (found by the extreme-values test; hull owner to bound it)")
 def test_huge_gyradius_is_a_hull_file_error():
+    """Found by the extreme-values test: gyradius [1e308]*3 gave an infinite inertia."""
     data = tomllib.loads(BOX)
     data["mass"]["gyradius"] = [1e308, 1e308, 1e308]
     load_or_error(data)

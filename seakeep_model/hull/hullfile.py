@@ -53,7 +53,7 @@ from seakeep_model.hull.tables import (
     RollDamping,
     Speeds,
 )
-from seakeep_model.hull.validate import Table, suggest
+from seakeep_model.hull.validate import Table, shown, suggest
 from seakeep_model.units import KNOT
 
 if sys.version_info >= (3, 11):
@@ -66,6 +66,12 @@ TABLES = ("ship", "geometry", "mass", "roll_damping", "fins", "rudder", "points"
 KINDS = ("wigley", "box", "lewis", "offsets")
 DEFAULT_DEPTH_RATIO = 1.6  # moulded depth / draft when a parametric hull gives no depth
 DEFAULT_STATIONS = 21
+MAX_STATIONS = 2001      # strip theory needs tens of stations; more only costs time
+MIN_DIMENSION = 1e-3     # m: no model basin tests a hull smaller than a millimetre
+GYRADIUS_LIMIT = 10.0   # x the largest dimension: weights on board give k < ~L/2; this only
+                        # catches values no ship can have (e.g. 1e308), not unusual ones
+MASS_RATIO_RANGE = (0.5, 2.0)   # mass / displacement: beyond it the ship cannot float near
+                                # the design waterline about which the hydrostatics are linear
 
 
 def builtin_names() -> tuple[str, ...]:
@@ -121,7 +127,7 @@ def parse_hull(data: dict[str, Any], source: str = "<hull>",
     top = Table(data, "", source)
     for key in data:
         if key not in TABLES:
-            top.fail(f"[{key}]: unknown table{suggest(key, TABLES)}; "
+            top.fail(f"[{shown(key)}]: unknown table{suggest(key, TABLES)}; "
                      f"known tables: {', '.join(TABLES)}")
     for key in ("ship", "geometry", "mass"):
         if key not in data:
@@ -129,8 +135,9 @@ def parse_hull(data: dict[str, Any], source: str = "<hull>",
 
     ship = Table(data["ship"], "ship", source)
     name = ship.string("name")
-    rho = ship.number("rho", 1025.0, positive=True)
-    g = ship.number("g", 9.81, positive=True)
+    # physical ranges: fresh water to brine, gravity from a small moon to ~10 g
+    rho = ship.number("rho", 1025.0, positive=True, at_least=100.0, at_most=1e5)
+    g = ship.number("g", 9.81, positive=True, at_least=0.1, at_most=100.0)
     depth = ship.number("depth", math.inf, positive=True, allow_inf=True)
     ship.finish()
 
@@ -150,7 +157,7 @@ def parse_hull(data: dict[str, Any], source: str = "<hull>",
     if not math.isfinite(volume):
         geo.fail("[geometry]: the dimensions are too large to integrate (volume overflows)")
     mass_t = Table(data["mass"], "mass", source)
-    mass, cog, inertia = _mass(mass_t, rho * volume)
+    mass, cog, inertia = _mass(mass_t, rho * volume, max(length, beam, moulded))
     mass_t.finish()
 
     hull = Hull(
@@ -183,14 +190,14 @@ def _geometry(geo: Table, base: Path
                  f"known kinds: {', '.join(KINDS)}")
     if kind == "offsets":
         return _offsets(geo, base)
-    length = geo.number("length", positive=True)
-    beam = geo.number("beam", positive=True)
-    draft = geo.number("draft", positive=True)
+    length = geo.number("length", positive=True, at_least=MIN_DIMENSION)
+    beam = geo.number("beam", positive=True, at_least=MIN_DIMENSION)
+    draft = geo.number("draft", positive=True, at_least=MIN_DIMENSION)
     moulded = geo.number("depth", DEFAULT_DEPTH_RATIO * draft, positive=True)
     if moulded < draft:
         geo.fail(f"[geometry] depth: the moulded depth ({moulded:g} m) is less than the draft "
                  f"({draft:g} m)")
-    n = geo.integer("n_stations", DEFAULT_STATIONS, minimum=3)
+    n = geo.integer("n_stations", DEFAULT_STATIONS, minimum=3, maximum=MAX_STATIONS)
     xs = np.linspace(-0.5 * length, 0.5 * length, n)
     if kind == "wigley":
         sections = tuple(shapes.wigley_section(x, length, beam, draft, moulded) for x in xs)
@@ -344,8 +351,16 @@ def _read_csv(geo: Table, path: Path) -> list[tuple[float, Section]]:
 
 
 # -- mass -------------------------------------------------------------------------------------
-def _mass(t: Table, displacement: float) -> tuple[float, np.ndarray, np.ndarray]:
+def _mass(t: Table, displacement: float, size: float) -> tuple[float, np.ndarray, np.ndarray]:
+    """[mass]: mass (kg, default the displacement), cog, gyradius or inertia; `size` is the
+    hull's largest dimension (m), which bounds the radii of gyration."""
     mass = t.number("mass", displacement, positive=True)
+    lo, hi = MASS_RATIO_RANGE
+    if not (lo * displacement <= mass <= hi * displacement):
+        t.fail(f"[mass] mass: {mass:g} kg is {mass / displacement:.3g} x the displacement "
+               f"{displacement:.6g} kg; the hull file describes the ship at its design waterline, "
+               f"so the mass must be within {lo:g}..{hi:g} x the displacement (omit it to use "
+               "the displacement)")
     cog = t.numbers("cog", length=3)
     has_k, has_i = t.has("gyradius"), t.has("inertia")
     if has_k == has_i:
@@ -354,6 +369,9 @@ def _mass(t: Table, displacement: float) -> tuple[float, np.ndarray, np.ndarray]
         k = t.numbers("gyradius", length=3)
         if np.any(k <= 0.0):
             t.fail(f"[mass] gyradius: radii of gyration must be > 0, got {k.tolist()}")
+        if np.any(k > GYRADIUS_LIMIT * size):
+            t.fail(f"[mass] gyradius: radii of gyration must be <= {GYRADIUS_LIMIT:g} x the "
+                   f"hull's largest dimension {size:g} m, got {k.tolist()}")
         inertia = np.diag(mass * k**2)
     else:
         inertia = t.matrix("inertia", 3, 3)
@@ -361,6 +379,9 @@ def _mass(t: Table, displacement: float) -> tuple[float, np.ndarray, np.ndarray]
             t.fail("[mass] inertia: the matrix must be symmetric")
         if np.any(np.linalg.eigvalsh(inertia) <= 0.0):
             t.fail("[mass] inertia: the matrix must be positive definite")
+        if np.sqrt(np.linalg.eigvalsh(inertia).max() / mass) > GYRADIUS_LIMIT * size:
+            t.fail(f"[mass] inertia: its radii of gyration exceed {GYRADIUS_LIMIT:g} x the "
+                   f"hull's largest dimension {size:g} m")
     return mass, cog, inertia
 
 

@@ -38,6 +38,12 @@ def suggest(key: str, known: list[str] | tuple[str, ...]) -> str:
     return f' (did you mean "{close[0]}"?)' if close else ""
 
 
+def shown(key: Any) -> str:
+    """A key as it can stand in a one-line message (control characters escaped)."""
+    text = str(key)
+    return text if text.isprintable() else repr(text)
+
+
 class Table:
     """One table of the hull file (see the module docstring)."""
 
@@ -69,7 +75,8 @@ class Table:
                 unknown = [k for k in self.data if k not in self.known]
                 typo = difflib.get_close_matches(key, unknown, n=1, cutoff=0.6)
                 if typo:  # report the likely typo rather than the missing key
-                    self.fail(f'[{self.name}] {typo[0]}: unknown key (did you mean "{key}"?)')
+                    self.fail(f'[{self.name}] {shown(typo[0])}: unknown key '
+                              f'(did you mean "{key}"?)')
                 self.fail(f"{self.where(key)}: missing (required)")
             return default
         return self.data[key]
@@ -84,9 +91,9 @@ class Table:
 
     def number(self, key: str, default: Any = REQUIRED, *, positive: bool = False,
                nonnegative: bool = False, at_most: float | None = None,
-               allow_inf: bool = False) -> float:
-        """A float; `positive` (> 0), `nonnegative` (>= 0), `at_most` checked with the unit-free
-        message naming the key; `allow_inf` accepts the string "inf" or +inf."""
+               at_least: float | None = None, allow_inf: bool = False) -> float:
+        """A float; `positive` (> 0), `nonnegative` (>= 0), `at_least`, `at_most` checked with
+        the unit-free message naming the key; `allow_inf` accepts the string "inf" or +inf."""
         if not self.has(key) and default is not REQUIRED:
             return default
         value = self.raw(key)
@@ -99,9 +106,12 @@ class Table:
             self.fail(f"{self.where(key)}: must be >= 0, got {value!r}")
         if at_most is not None and f > at_most:
             self.fail(f"{self.where(key)}: must be <= {at_most:g}, got {value!r}")
+        if at_least is not None and f < at_least:
+            self.fail(f"{self.where(key)}: must be >= {at_least:g}, got {value!r}")
         return f
 
-    def integer(self, key: str, default: Any = REQUIRED, *, minimum: int = 1) -> int:
+    def integer(self, key: str, default: Any = REQUIRED, *, minimum: int = 1,
+                maximum: int | None = None) -> int:
         if not self.has(key) and default is not REQUIRED:
             return default
         value = self.raw(key)
@@ -109,6 +119,8 @@ class Table:
             self.fail(f"{self.where(key)}: expected an integer, got {_typename(value)}")
         if value < minimum:
             self.fail(f"{self.where(key)}: must be >= {minimum}, got {value}")
+        if maximum is not None and value > maximum:
+            self.fail(f"{self.where(key)}: must be <= {maximum}, got {value}")
         return int(value)
 
     def string(self, key: str, default: Any = REQUIRED) -> str:
@@ -154,5 +166,5 @@ class Table:
         """Reject unknown keys (typos get a suggestion)."""
         for key in self.data:
             if key not in self.known:
-                self.fail(f"[{self.name}] {key}: unknown key{suggest(key, self.known)}; "
+                self.fail(f"[{self.name}] {shown(key)}: unknown key{suggest(key, self.known)}; "
                           f"known keys: {', '.join(self.known)}")

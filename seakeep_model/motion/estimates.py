@@ -461,6 +461,12 @@ def _sectional_added_mass_function(hull: Any, omega_lo: float, omega_hi: float
     except ImportError:
         compute_sections = None
     if compute_sections is not None:
+        # above K B/2 = 100 (K = w^2/g) a33 is at its infinite-frequency value to < 1 %, and
+        # the close-fit Green function loses precision there: hold the end value beyond it
+        # (a very slender hull with a small pitch gyradius has a pitch frequency far above)
+        half_beam = max(float(hull.beam) / 2.0, 1e-9)
+        omega_hi = min(omega_hi, math.sqrt(100.0 * float(hull.g) / half_beam))
+        omega_lo = min(omega_lo, 0.5 * omega_hi)
         grid = np.geomspace(omega_lo, omega_hi, 40)
         coef = compute_sections(sections, grid, rho=hull.rho, g=hull.g)
         table = PchipInterpolator(grid, np.asarray(coef.a33, dtype=float), axis=1)
