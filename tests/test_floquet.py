@@ -256,3 +256,31 @@ def test_flared_hull_time_domain_growth_matches_multiplier(flared_map, ratio):
     assert per_period == pytest.approx(mu, rel=0.015)
     assert (peaks[11] > 2 * peaks[0]) if ratio == 2.0 else (peaks[11] < 0.7 * peaks[0])
     assert np.max(np.abs(heave)) < 5e-3
+
+
+def test_flared_hull_inertia_and_wave_sweeps(flared_map):
+    """The other two ways of setting w_e / w_roll.
+    vary='inertia' (zero speed, lambda = L, a = 1.5 m, the roll frequency tuned by the roll
+    inertia at the model's fraction of critical damping): unstable at ratio 2, stable at 1.4,
+    as the time-domain runs of tests/test_nonlinear_roll.py show for this wave; the GM
+    variation (one orbit, both ratios) is the same, h = 0.26 > 4 zeta.
+    vary='wave' (zero speed: the wave meeting w_e = 2 w_roll is 1.29 rad/s, lambda = 0.37 L):
+    the GM hardly varies in such short waves (h < 4 zeta even at 1 m), so the orbit is
+    stable and the multipliers are the damped complex pair, |mu| = exp(-zeta w_roll T_e)."""
+    nl, _ = flared_map
+    zeta = 0.04 / math.pi
+    gm0, w_roll = nl.info["gm0"], nl.info["roll_natural_frequency"]
+    tuned = parametric_roll_map(nl.model, [1.4, 2.0], [1.5], vary="inertia")
+    assert list(tuned.unstable.values[0]) == [False, True]
+    w = math.sqrt(G * 2 * math.pi / 100.0)
+    assert np.allclose(tuned.omega_e.values, w, rtol=1e-12)
+    assert np.allclose(tuned.roll_frequency.values, w / np.array([1.4, 2.0]), rtol=1e-12)
+    h = tuned.gm_range.values[0] / (2 * gm0)
+    assert h[0] == pytest.approx(h[1], rel=1e-6) and h[0] > 4 * zeta
+    short = parametric_roll_map(nl.model, [2.0], [1.0], vary="wave")
+    assert float(short.wave_omega[0]) == pytest.approx(2 * w_roll, rel=1e-12)
+    assert float(short.gm_range[0, 0]) / (2 * gm0) < 4 * zeta
+    assert not short.unstable.values.any() and float(short.multiplier_imag[0, 0]) != 0.0
+    t_e = 2 * math.pi / float(short.omega_e[0])
+    assert float(short.max_multiplier[0, 0]) == pytest.approx(
+        math.exp(-zeta * w_roll * t_e), rel=1e-4)   # RK4 error of the roll-block determinant
