@@ -47,8 +47,11 @@ Limitations: only the roll block is classified (heave-pitch multipliers are retu
 `multipliers` and are < 1 in modulus when radiation damping is on); quadratic roll damping does
 not enter the linearisation about roll = 0 (it limits the amplitude of parametric roll, not its
 onset); a Newton failure (e.g. deck immersion or bow emergence at large amplitude, where the
-flow is only piecewise smooth) is reported as a SeakeepError naming the point, or as NaN in
-the map.
+flow is only piecewise smooth: the flared test hull at 1.5 m near its heave resonance, where
+Newton stalls at a residual ~1e-3 and the response may not be simply periodic) is reported as
+a SeakeepError naming the point, or as NaN in the map. Stability of the orbit itself (period
+doubling of heave-pitch) is not classified. RK4 with n_steps = 32 per encounter period gives
+|mu| to ~1e-4 (Liouville check of the roll block), 64 steps ~1e-7 on the Mathieu equation.
 """
 
 from __future__ import annotations
