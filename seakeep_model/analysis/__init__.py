@@ -11,7 +11,9 @@ engineers, all from the one SymbolicModel (seakeep_model.symbolic).
 Modules: hull_model (hull -> strip model, database, SymbolicModel; nominal actuators),
 linearize (Jacobians -> named StateSpace), eigen (modes, rigid-body DOFs, 1-DOF estimates),
 transfer (frequency responses, wave RAOs, magnification, static gains, fin feedback, fit-error
-prediction), plots (PNG files).
+prediction), plots (PNG files), floquet (periodic orbits of the nonlinear model in regular
+waves, monodromy by CasADi sensitivities, the parametric-roll stability map; imported from
+seakeep_model.analysis.floquet, it pulls in the nonlinear model's tooling).
 """
 
 from seakeep_model.analysis.eigen import Mode, comparison, modes, rigid_body_dofs, ship_mode
