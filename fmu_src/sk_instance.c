@@ -13,6 +13,8 @@
 
 #define SK_STATE_MAGIC 0x534b5331u   /* "SKS1" */
 #define SK_MAX_COMPONENTS 100000
+#define SK_MAX_SUBSTEPS 1e6      /* substeps in one doStep: a step needing more is refused (Error), so one call
+                                 * stays bounded (~1 s at 81 states here) */
 
 /* offsets of the value-array slices */
 #define OFF_X(m) 0
@@ -524,7 +526,7 @@ int sk_do_step(sk_instance *s, double t, double h)
     /* substeps: h / max_step rounded up, with a slack of 1e-6 so that a step that exceeds
      * max_step only by the rounding of t_next - t (importers at large t) is not split */
     nd = ceil(h / max_step * (1.0 - 1e-6));   /* compared as a double: may exceed a long */
-    if (nd > 1e8)
+    if (nd > SK_MAX_SUBSTEPS)
         return error(s, "fmiDoStep: step %g s needs %.3g substeps of 'solver.max_step' %g s", h,
                      nd, max_step);
     n = nd < 1.0 ? 1 : (long)nd;

@@ -32,7 +32,7 @@ def fmu2():
 
 
 class Logged:
-    def __init__(self, fmu2):
+    def __init__(self, fmu2, start: dict[str, float] | None = None):
         md, unzipped = fmu2
         self.vars = {v.name: v for v in md.modelVariables}
         self.messages: list[str] = []
@@ -47,6 +47,8 @@ class Logged:
         self.fmu.instantiate(callbacks=cb)
         self.fmu.setupExperiment(startTime=0.0)
         self.fmu.enterInitializationMode()
+        for name, value in (start or {}).items():
+            self.fmu.setReal([self.vars[name].valueReference], [value])
         self.fmu.exitInitializationMode()
 
 
@@ -55,6 +57,17 @@ def test_huge_step_is_an_error_not_an_overflow(fmu2):
     f = Logged(fmu2)
     with pytest.raises(FMICallException) as err:
         f.fmu.doStep(0.0, 1e300)
+    assert err.value.status == 3 and any("substeps" in m for m in f.messages), f.messages
+    f.fmu.freeInstance()
+
+
+def test_step_needing_more_than_a_million_substeps_is_refused_at_once(fmu2):
+    """A 0.2 s step at solver.max_step = 1e-7 s (2e6 substeps) is refused at once with a
+    message (it used to run up to 1e8 substeps, minutes in one call; the limit is
+    SK_MAX_SUBSTEPS = 1e6 in fmu_src/sk_instance.c)."""
+    f = Logged(fmu2, start={"solver.max_step": 1e-7})
+    with pytest.raises(FMICallException) as err:
+        f.fmu.doStep(0.0, 0.2)
     assert err.value.status == 3 and any("substeps" in m for m in f.messages), f.messages
     f.fmu.freeInstance()
 
