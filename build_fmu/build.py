@@ -95,7 +95,12 @@ step to step while Newton converges in at most 4 iterations and refreshed when i
 ship.speed or a parameter changes and when a state is saved or restored; substeps of at most
 <code>solver.max_step</code>. Irregular seas (parameters
 sea.*) are synthesised at initialisation from the seed; the regular-wave inputs add one
-component. Same parameters give bit-identical results in FMI 2 and 3.</p>
+component. Start-up ramp: every excitation force and moment (regular wave and irregular sea)
+is multiplied by r = 0.5 (1 - cos(pi t / T)) for t &lt; T, 1 after, t from the start time and
+T = <code>sea.ramp_time</code> (default 20 s, 0 = none), so a run that starts in a sea does not
+kick the lightly restored surge, sway and yaw; the wave elevations (<code>wave.elevation</code>
+and those at the named points) are not ramped: the sea is there, only its force is ramped.
+Same parameters give bit-identical results in FMI 2 and 3.</p>
 <h2>Stability at rest</h2>
 <p>{"Stable (all eigenvalues of the linearisation at rest have negative real parts, or "
     "zero for the free horizontal modes) at every tabulated speed." if not unstable else

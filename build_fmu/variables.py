@@ -33,7 +33,8 @@ EXCITATION_NAMES = ("excitation.force.x", "excitation.force.y", "excitation.forc
 BOOLEAN_NAMES = frozenset({"model.nonlinear"})
 ROLES = ("wave.amplitude", "wave.omega", "wave.heading", "ship.speed", "sea.spectrum",
          "sea.Hs", "sea.Tp", "sea.gamma", "sea.direction", "sea.spreading", "sea.components",
-         "sea.seed", "sea.duration", "solver.max_step", "wave.elevation")  # order of sk_model.h
+         "sea.seed", "sea.duration", "solver.max_step", "wave.elevation",
+         "sea.ramp_time")  # order of sk_model.h
 _IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 
 
@@ -79,6 +80,11 @@ def _runtime_variables(max_step: float) -> list[FmuVariable]:
            100, 1, 100000),
         rt("sea.seed", "1", "random seed of the wave phases and frequencies", "parameter",
            "fixed", "Integer", 1, 0, 2147483647),
+        rt("sea.ramp_time", "s", "start-up ramp T of the wave excitation (>= 0, 0 = none): "
+           "every excitation force and moment (regular wave and irregular sea) is multiplied "
+           "by 0.5 (1 - cos(pi t / T)) for t < T after the start time, 1 after; the wave "
+           "elevations (output and at the named points) are not ramped: the sea is there, "
+           "only its force is ramped", "parameter", "fixed", "Real", 20.0, 0.0),
         rt("solver.max_step", "s", "largest internal step of the SDIRK2 integrator (> 0)",
            "parameter", "tunable", "Real", max_step, 0.0),
         rt("wave.amplitude", "m", "regular wave amplitude (0 = none)", "input", "continuous",

@@ -125,7 +125,9 @@ static int tangent(ctx *c, int offset, double *t, double *scratch)
         s->sea.reg_valid = 0;
         for (q = 0; q < n; q++) {
             int o = runtime_slot(m, q);
-            if (o >= 0 && o != offset) t[o] += (fhi[q] - flo[q]) / (hi - lo);
+            /* slots q < 6 are the excitation, which fill() ramps (sk_excitation_ramp) */
+            double r = q < 6 ? sk_excitation_ramp(s, s->time) : 1.0;
+            if (o >= 0 && o != offset) t[o] += r * (fhi[q] - flo[q]) / (hi - lo);
         }
     }
     return 0;

@@ -91,6 +91,7 @@ static void set_starts(sk_instance *s)
     const sk_model *m = s->m;
     memcpy(s->v, s->start_v, (size_t)m->nvalues * sizeof(double));
     s->time = 0.0;
+    s->t0 = 0.0;
     s->travel_ref = 0.0;
     s->travel_t = 0.0;
     s->dirty = 1;
@@ -221,13 +222,32 @@ static double travel_at(const sk_instance *s, double t)
     return s->travel_ref + role(s, SK_ROLE_SHIP_SPEED, 0.0) * (t - s->travel_t);
 }
 
+/* The start-up ramp of the wave excitation: r = 0.5 (1 - cos(pi tau / T)) for 0 <= tau < T,
+ * tau = t - t0 the time since the start of the experiment, 1 after (and for T = 0), 0 before.
+ * Written as 0.5 + 0.5 sin(pi (tau / T - 1/2)), the same function, so that r(T/2) = 1/2,
+ * r(0) = 0 and r(T) = 1 exactly. Mirrors excitation_ramp in seakeep_model/motion/timedomain.py. */
+double sk_excitation_ramp(const sk_instance *s, double t)
+{
+    double T = role(s, SK_ROLE_SEA_RAMP_TIME, 0.0), tau = t - s->t0;
+    if (!(T > 0.0) || tau >= T) return 1.0;
+    if (tau <= 0.0) return 0.0;
+    return 0.5 + 0.5 * sin(3.14159265358979323846 * (tau / T - 0.5));
+}
+
 /* The wave runtime's internal inputs at time t. They depend only on t and on the inputs and
  * parameters, so they are kept until t changes or anything is set (the Newton iterations of
  * one stage, and the Jacobian at the start of a step, reuse them: same values, less work). */
 static void fill(sk_instance *s, double t)
 {
+    double r;
+    int j;
     if (s->fill_valid && s->fill_t == t) return;
     sk_sea_fill(s->m, &s->sea, t, travel_at(s, t), s->v);
+    /* the force only: wave.elevation and wave.elevation.<point> stay the sea's own */
+    r = sk_excitation_ramp(s, t);
+    if (r != 1.0)
+        for (j = 0; j < 6; j++)
+            if (s->m->excitation_offset[j] >= 0) s->v[s->m->excitation_offset[j]] *= r;
     s->fill_t = t;
     s->fill_valid = 1;
 }
@@ -394,6 +414,7 @@ int sk_set(sk_instance *s, const char *fn, unsigned int vr, int type, double val
 int sk_enter_init(sk_instance *s, double start_time)
 {
     s->time = start_time;
+    s->t0 = start_time;
     s->travel_ref = 0.0;
     s->travel_t = start_time;
     s->state = SK_S_INIT;
@@ -558,6 +579,10 @@ int sk_do_step(sk_instance *s, double t, double h)
 }
 
 /* ---- state save / restore ------------------------------------------------------------- */
+
+/* The start time t0 (origin of the excitation ramp) is not in the state: it is the
+ * experiment's, set by fmiEnterInitializationMode, so a state restored into an instance of
+ * the same experiment ramps the same way. */
 
 typedef struct {
     unsigned int magic;

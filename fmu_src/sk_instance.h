@@ -38,6 +38,7 @@ typedef struct sk_instance {
     void *log_env;
 
     double time;
+    double t0;               /* start time of the experiment (origin of the excitation ramp) */
     double *v;               /* the values, layout in sk_model.h */
     double *start_v;         /* start values (for reset) */
     double travel_ref, travel_t;   /* ship travel X(t) = travel_ref + U (t - travel_t) */
@@ -84,6 +85,11 @@ int sk_get_derivatives(sk_instance *s, double *dx, size_t nx);
 
 /* Co-Simulation: integrate from current time (must equal t) over h > 0 */
 int sk_do_step(sk_instance *s, double t, double h);
+
+/* The start-up ramp factor of the wave excitation at time t (parameter sea.ramp_time,
+ * 0.5 (1 - cos(pi (t - t0) / T)) for t - t0 < T, else 1): fill() multiplies the excitation.*
+ * internal inputs by it, and so must anything else that calls sk_sea_fill. */
+double sk_excitation_ramp(const sk_instance *s, double t);
 
 /* State save/restore.  A saved state is an opaque heap block. */
 void *sk_state_new(sk_instance *s);                         /* snapshot, NULL on failure */

@@ -177,7 +177,8 @@ def test_fmu_equals_python_time_domain_simulator(fmus, model):
 
     comps = synthesize_components(spectrum="jonswap", hs=4.0, tp=9.0, gamma=3.3,
                                   direction_deg=150.0, spreading=0.0, n=60, seed=7)
-    py = simulate(model, 30.0, 0.05, waves=comps)
+    # the same start-up ramp as the FMU's default sea.ramp_time (20 s)
+    py = simulate(model, 30.0, 0.05, waves=comps, ramp_time=20.0)
     fm = run(fmus[2], stop=30.0, step=0.05, start=IRREGULAR)
     assert np.allclose(fm["time"], py["time"].values)
     for name in ("motion.heave", "motion.roll", "motion.pitch", "motion.sway"):
@@ -198,7 +199,7 @@ def test_nonlinear_roll_damping_matches_python_simulator(fmus, model):
     fm = run(fmus[2], stop=60.0, step=0.05, output=["motion.roll"],
              start={**wave, "model.roll_damping.quadratic": b44q})
     lin = run(fmus[2], stop=60.0, step=0.05, output=["motion.roll"], start=wave)
-    py = simulate(model, 60.0, 0.05, waves=regular_wave(1.0, 0.65, 90.0),
+    py = simulate(model, 60.0, 0.05, waves=regular_wave(1.0, 0.65, 90.0), ramp_time=20.0,
                   params={"model.roll_damping.quadratic": b44q})["motion.roll"].values
     assert np.max(abs(fm["motion.roll"] - py)) < 1e-7 * np.ptp(py)
     assert np.ptp(fm["motion.roll"][-400:]) < 0.6 * np.ptp(lin["motion.roll"][-400:])
@@ -213,7 +214,7 @@ def test_short_crested_sea_at_speed_equals_python_simulator(fmus, model):
 
     comps = synthesize_components(spectrum="jonswap", hs=3.0, tp=8.0, gamma=3.3,
                                   direction_deg=120.0, spreading=4.0, n=50, seed=11)
-    py = simulate(model, 20.0, 0.05, waves=comps, speed=5.0)
+    py = simulate(model, 20.0, 0.05, waves=comps, speed=5.0, ramp_time=20.0)
     start = {"sea.spectrum": 1, "sea.Hs": 3.0, "sea.Tp": 8.0, "sea.direction": 120.0,
              "sea.spreading": 4.0, "sea.components": 50, "sea.seed": 11, "ship.speed": 5.0}
     fm = run(fmus[3], stop=20.0, step=0.05, start=start)

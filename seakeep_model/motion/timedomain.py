@@ -17,7 +17,8 @@ tight-tolerance reference.
 Inputs at each stage time: ship.speed from a constant or a piecewise-linear schedule; the
 travelled distance x_s = int U dt (exact for piecewise-linear U) for the wave phase; the
 excitation and local wave elevations from `seakeep_model.motion.excitation` (what the FMU
-runtime computes), multiplied by an optional half-cosine ramp over `ramp_time` seconds;
+runtime computes), the excitation (not the elevations: the sea is there, only its force is
+ramped) multiplied by the FMU's start-up ramp `excitation_ramp` over `ramp_time` seconds;
 fin/rudder/external inputs from constants or callables of t.
 
 `harmonic_response` gives the frequency-domain steady state of the same database,
@@ -86,11 +87,17 @@ class SpeedSchedule:
         return out
 
 
-def _ramp(t: np.ndarray, ramp_time: float) -> np.ndarray:
-    if ramp_time <= 0:
+def excitation_ramp(t: np.ndarray, ramp_time: float) -> np.ndarray:
+    """Start-up ramp of the wave excitation (the FMU's, fmu_src/sk_instance.c): r(t) =
+    0.5 (1 - cos(pi t / T)) for 0 <= t < T, 1 after and for T = 0, 0 before; t and T in s.
+    Written as 0.5 + 0.5 sin(pi (t / T - 1/2)) so that r(T/2) = 1/2 exactly."""
+    t = np.asarray(t, dtype=float)
+    if not (np.isfinite(ramp_time) and ramp_time >= 0):
+        raise SeakeepError(f"simulate: ramp_time {ramp_time} s must be finite and >= 0")
+    if ramp_time == 0:
         return np.ones_like(t)
-    r = np.clip(t / ramp_time, 0.0, 1.0)
-    return 0.5 * (1.0 - np.cos(np.pi * r))
+    r = 0.5 + 0.5 * np.sin(np.pi * (t / ramp_time - 0.5))
+    return np.where(t >= ramp_time, 1.0, np.where(t <= 0.0, 0.0, r))
 
 
 class InputBuilder:
@@ -123,7 +130,7 @@ class InputBuilder:
             col = self.names.index(key)
             u[:, col] = np.vectorize(val)(t) if callable(val) else float(val)
         if self.waves is not None:
-            ramp = _ramp(t, self.ramp_time)
+            ramp = excitation_ramp(t, self.ramp_time)
             dist = self.schedule.distance(t)
             i0 = self.names.index("excitation.force.x")
             # RAOs are interpolated at each time's speed: group equal speeds (usually one)
@@ -134,7 +141,7 @@ class InputBuilder:
                 u[sel, i0:i0 + 6] = f * ramp[sel, None]
             for name, (xp, yp, _zp) in self.points.items():
                 col = self.names.index(f"wave.elevation.{name}")
-                u[:, col] = ramp * wave_elevation(self.waves, t, xp, yp, distance=dist)
+                u[:, col] = wave_elevation(self.waves, t, xp, yp, distance=dist)
         return u
 
 
@@ -166,6 +173,8 @@ def simulate(
     speed: constant m/s or a piecewise-linear schedule (times, speeds).
     inputs: fin.angle, rudder.angle, force.external.* as constants or callables of t.
     params: parameter overrides by name. x0: initial state vector or {state name: value}.
+    ramp_time: start-up ramp T of the excitation, s (`excitation_ramp`; 0 = none; the FMU's
+    sea.ramp_time defaults to 20 s, pass the same value to compare).
     method: "sdirk2" (fixed step dt, the FMU's scheme) or "radau" (adaptive reference).
     Returns an xarray.Dataset over "time" with every output (units in attrs) and "state".
     """
