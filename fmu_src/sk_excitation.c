@@ -9,11 +9,14 @@
  * excitation (complex amplitude Xj per unit wave amplitude, phase as a lead over the
  * elevation at the origin) is
  *     F_j(t) = a Re{Xj e^{i psi}} = a (Re Xj cos psi - Im Xj sin psi).
- * Interpolation exactly as seakeep_model/motion/excitation.py: linear in omega (first value
- * held below the grid, zero above it); heading: a full-circle table (last - first >= 360)
+ * Interpolation exactly as seakeep_model/motion/excitation.py (see its docstring for why):
+ * cubic Hermite in omega, real and imaginary parts separately, with the three-point slope
+ * at interior nodes and the secant slope at the end nodes (first value held below the
+ * grid, zero above it); heading: a full-circle table (last - first >= 360)
  * wraps mu into [first, first + 360), otherwise mu is wrapped to (-180, 180] with the
  * port/starboard mirror X(-mu) = diag(1,-1,1,-1,1,-1) X(mu) for a table starting at >= 0;
- * linear in heading and speed with the end values held.
+ * linear in heading and speed with the end values held (bilinear weights on the
+ * omega-interpolated values).
  * The regular-wave inputs (wave.amplitude, wave.omega, wave.heading) add one component with
  * eps = 0; an amplitude or a frequency of 0 means no regular wave.
  */
@@ -52,11 +55,27 @@ static void bracket(const double *grid, int n, double x, int *i, double *t)
     *t = (x - grid[lo]) / (grid[lo + 1] - grid[lo]);
 }
 
+/* dx/dw at node i of one table column x (stride 6 between frequencies), as _omega_slope in
+ * excitation.py: three-point slope inside, secant at the two ends, 0 for a single node */
+static double omega_slope(const double *om, int n, const double *x, int i)
+{
+    double hl, hr, dr, dl;
+    if (n == 1) return 0.0;
+    if (i == 0) return (x[6] - x[0]) / (om[1] - om[0]);
+    if (i == n - 1) return (x[6 * (n - 1)] - x[6 * (n - 2)]) / (om[n - 1] - om[n - 2]);
+    hl = om[i] - om[i - 1];
+    hr = om[i + 1] - om[i];
+    dr = (x[6 * (i + 1)] - x[6 * i]) / hr;
+    dl = (x[6 * i] - x[6 * (i - 1)]) / hl;
+    return (dr * hl + dl * hr) / (hl + hr);
+}
+
 void sk_excitation_lookup(const sk_model *m, double omega, double heading_deg, double speed,
                           double re[6], double im[6])
 {
-    int iw, ih, is, j, a, b, c;
+    int iw, ih, is, iw1, j, b, c;
     double tw, th, ts, mu, r, h0, sign_lat = 1.0;
+    double t2, t3, b00, b10, b01, b11, hw;
 
     for (j = 0; j < 6; j++) { re[j] = 0.0; im[j] = 0.0; }
     if (omega > m->omega[m->nw - 1]) return;     /* short waves: no force */
@@ -77,6 +96,14 @@ void sk_excitation_lookup(const sk_model *m, double omega, double heading_deg, d
     bracket(m->omega, m->nw, omega, &iw, &tw);
     bracket(m->heading_deg, m->nh, mu, &ih, &th);
     bracket(m->speed, m->ns, speed, &is, &ts);
+    iw1 = m->nw == 1 ? 0 : iw + 1;
+    hw = m->omega[iw1] - m->omega[iw];
+    t2 = tw * tw;
+    t3 = t2 * tw;
+    b00 = 2.0 * t3 - 3.0 * t2 + 1.0;             /* cubic Hermite basis */
+    b10 = t3 - 2.0 * t2 + tw;
+    b01 = 3.0 * t2 - 2.0 * t3;
+    b11 = t3 - t2;
     for (c = 0; c < 2; c++) {
         double wc = c ? ts : 1.0 - ts;
         int s = m->ns == 1 ? 0 : is + c;
@@ -84,15 +111,17 @@ void sk_excitation_lookup(const sk_model *m, double omega, double heading_deg, d
         for (b = 0; b < 2; b++) {
             double wb = b ? th : 1.0 - th;
             int h = m->nh == 1 ? 0 : ih + b;
-            for (a = 0; a < 2; a++) {
-                double wa = a ? tw : 1.0 - tw;
-                int w = m->nw == 1 ? 0 : iw + a;
-                long base = (((long)s * m->nh + h) * m->nw + w) * 6;
-                double wt = wc * wb * wa;
-                for (j = 0; j < 6; j++) {
-                    re[j] += wt * m->exc_re[base + j];
-                    im[j] += wt * m->exc_im[base + j];
-                }
+            long col = ((long)s * m->nh + h) * m->nw * 6;   /* (s, h, w = 0, dof 0) */
+            double wt = wc * wb;
+            for (j = 0; j < 6; j++) {
+                const double *xr = m->exc_re + col + j, *xi = m->exc_im + col + j;
+                double r0 = xr[6 * iw], r1 = xr[6 * iw1], i0 = xi[6 * iw], i1 = xi[6 * iw1];
+                double sr0 = omega_slope(m->omega, m->nw, xr, iw);
+                double sr1 = omega_slope(m->omega, m->nw, xr, iw1);
+                double si0 = omega_slope(m->omega, m->nw, xi, iw);
+                double si1 = omega_slope(m->omega, m->nw, xi, iw1);
+                re[j] += wt * (b00 * r0 + b10 * (hw * sr0) + b01 * r1 + b11 * (hw * sr1));
+                im[j] += wt * (b00 * i0 + b10 * (hw * si0) + b01 * i1 + b11 * (hw * si1));
             }
         }
     }

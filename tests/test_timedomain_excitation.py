@@ -14,16 +14,33 @@ def table():
     return ExcitationTable.from_database(synthetic_database())
 
 
-def test_grid_points_are_reproduced_and_between_them_linear(table):
+def test_grid_points_are_reproduced_cubic_in_omega_bilinear_in_heading_speed(table):
     x = table.interpolate(table.omega[[3, 10]], table.heading_deg[[2, 5]], table.speed[1])
     np.testing.assert_allclose(x[0], table.rao[1, 2, 3])
     np.testing.assert_allclose(x[1], table.rao[1, 5, 10])
-    # midway in omega, heading and speed: the mean of the 8 corners (trilinear)
-    w = 0.5 * (table.omega[3] + table.omega[4])
+    # midway in heading and speed at a grid frequency: the mean of the 4 corners (bilinear)
     mu = 0.5 * (table.heading_deg[2] + table.heading_deg[3])
     u = 0.5 * (table.speed[0] + table.speed[1])
-    corners = table.rao[0:2, 2:4, 3:5].reshape(-1, 6).mean(axis=0)
-    np.testing.assert_allclose(table.interpolate([w], [mu], u)[0], corners)
+    corners = table.rao[0:2, 2:4, 3].reshape(-1, 6).mean(axis=0)
+    np.testing.assert_allclose(table.interpolate([table.omega[3]], [mu], u)[0], corners)
+    # midway in omega on the uniform synthetic grid: Catmull-Rom, (-x0 + 9 x1 + 9 x2 - x3)/16
+    w = 0.5 * (table.omega[3] + table.omega[4])
+    r = table.rao[1, 2, 2:6]
+    np.testing.assert_allclose(table.interpolate([w], [table.heading_deg[2]], table.speed[1])[0],
+                               (-r[0] + 9.0 * r[1] + 9.0 * r[2] - r[3]) / 16.0,
+                               rtol=1e-12, atol=1e-12 * np.abs(r).max())
+    # a quadratic in omega is reproduced exactly away from the end intervals (the three-point
+    # slope is exact for it), on a non-uniform grid too
+    om = np.concatenate([np.linspace(0.3, 0.9, 7), np.linspace(1.0, 1.5, 6) ** 1.1])
+    quad = (2.0 - 3.0 * om + om**2) * (1.0 + 0.5j)
+    rao = np.zeros((1, 1, 13, 6), dtype=complex)
+    rao[0, 0, :, 2] = quad
+    tab = ExcitationTable(om, np.array([180.0]), np.array([0.0]), rao)
+    wq = np.array([0.55, 0.83, 1.01, 1.27])
+    exact = (2.0 - 3.0 * wq + wq**2) * (1.0 + 0.5j)
+    # rounding only: values of order 1
+    np.testing.assert_allclose(tab.interpolate(wq, np.full(4, 180.0), 0.0)[:, 2], exact,
+                               atol=1e-12)
 
 
 def test_outside_the_table(table):
