@@ -36,4 +36,5 @@ def dumps_json(data: Mapping[str, Any]) -> str:
 def format_table(rows: Sequence[tuple[str, float, str]], digits: int = 6) -> str:
     """Lines `name  value  unit`, aligned, values to `digits` significant figures."""
     width = max((len(r[0]) for r in rows), default=0)
-    return "\n".join(f"{name:<{width}}  {value:>14.{digits}g}  {unit}" for name, value, unit in rows)
+    return "\n".join(f"{name:<{width}}  {value:>14.{digits}g}  {unit}"
+                     for name, value, unit in rows)
