@@ -60,8 +60,15 @@ Per strip x_i, per time step (tables.py for the section functions):
   method at the representative frequency on the relative velocity (so the diffraction damping
   is included). It is exact for steady regular waves, approximate in transients.
 * forward speed: U sin(theta) in w, the convective operator (Munk moment U int m' w dx, end
-  terms). Thrust, profile drag (Chu's (22)-(25)), friction and surge are not modelled (apply
-  force.external.m for a thrust/drag moment).
+  terms). Thrust and profile drag (Chu's (22)-(25), propulsion.py), options off by default
+  (model.thrust.on, model.drag.on = 0): thrust T along the body x axis, held at the
+  calm-water drag C_D A_0 1/2 rho U|U| (or model.thrust.force), vertical part -T sin(theta),
+  moment T z_T about G (z_T = model.thrust.lever, thrust line below G); the drag
+  C_D 1/2 rho U|U| per unit area of the wetted centreplane (each station from the local
+  surface to the keel), horizontal, with its moment about G and no vertical force; the surge
+  imbalance T cos(theta) - D is taken at G (surge is not modelled). Outputs
+  propulsion.thrust/.drag, load.thrust.z/.m, load.drag.m; load.force.z/.moment.m include
+  them. Friction in vertical flow and surge are not modelled.
 * rigid body: mass matrix [[m, -m X_G], [-m X_G, I_O]] with X_G = x_G cos + z_G sin,
   I_O = I_yy,G + m (x_G^2 + z_G^2), the centripetal term m (z_G cos - x_G sin) theta'^2 in
   heave, weight m g at G.
@@ -120,6 +127,12 @@ import scipy.interpolate
 
 from seakeep_model.errors import SeakeepError
 from seakeep_model.motion.excitation import ExcitationTable
+from seakeep_model.motion.nonlinear.propulsion import (
+    PROPULSION_OUTPUTS,
+    propulsion_geometry,
+    propulsion_parameters,
+    propulsion_terms,
+)
 from seakeep_model.motion.nonlinear.tables import N_MOMENTS, ImmersionTables, build_tables
 from seakeep_model.motion.radiation import RadiationStateSpace
 from seakeep_model.symbolic.model import SymbolicModel, Variable
@@ -139,6 +152,8 @@ class NonlinearOptions:
     gz_max_deg: the GZ table spans +-gz_max_deg (GZ = 0 beyond: capsized).
     n_fine, n_coarse: immersion grid steps T/n (geometry, added mass); sections_method: of the
     added-mass tables ("auto", "lewis", "frank"). tables: prebuilt ImmersionTables.
+    propulsion: False leaves Chu's thrust and profile drag (propulsion.py) out of the
+    equations and parameters altogether (True: in, switched off by their parameters).
     """
 
     speed: float = 0.0
@@ -153,6 +168,7 @@ class NonlinearOptions:
     n_coarse: int = 14
     sections_method: str = "auto"
     tables: ImmersionTables | None = None
+    propulsion: bool = True
 
 
 @dataclass
@@ -352,6 +368,9 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
         Variable("model.slamming.band", "m", "keel-immersion band of the slamming flag",
                  float(band), "parameter", "tunable", 0.0),
     ]
+    prop_geom = propulsion_geometry(hull, tb) if opt.propulsion else None
+    if prop_geom is not None:
+        params += propulsion_parameters(prop_geom)
 
     # ---- symbols ---------------------------------------------------------------------
     x = ca.SX.sym("x", 7)
@@ -445,6 +464,11 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     x_g = xg * c + zg * s
     qz = qz + m * g + m * (zg * c - xg * s) * thd**2
     qt = qt - m * g * x_g
+    # thrust and profile drag (Chu's (22)-(25), propulsion.py; off by default)
+    prop = propulsion_terms(prop_geom, cols["h"], th, speed, pi, rho) if prop_geom else {}
+    if prop:
+        qz = qz + prop["force_z"]
+        qt = qt + prop["moment"]
     # roll: GZ + GM variation; its potential also acts on heave and pitch
     gm_t = i_t / vol + zg - mom1 / vol
     # reference: the same expression in calm water at rest (so dgm = 0 there exactly; it
@@ -498,6 +522,8 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     out("roll.gz", "m", "righting lever GZ(phi) + (GM - GM0) sin(phi)",
         gz + dgm * ca.sin(ph))
     out("hull.wetted_volume", "m3", "instantaneous wetted volume", vol)
+    for name, unit, desc, key in (PROPULSION_OUTPUTS if prop else ()):
+        out(name, unit, desc, prop[key])
     # forefoot / bow
     hf = cols["h"][i_ff]
     keel = hf + float(tb.draft[i_ff])
@@ -580,6 +606,12 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
         "added_mass": "a33_inf(x, h) (Lewis/close-fit) scaled to a33(x, |w_e|)",
         "radiation_damping": "ordinary strip b33(x, |w_e|) on the relative velocity "
                              "(default on; Chu neglects it)",
+        "propulsion": ("not in the equations" if prop_geom is None else {
+            "model": "Chu (22)-(25): thrust along body x, horizontal drag on the wetted "
+                     "centreplane, moments about G (off by default)",
+            "centreplane_area": prop_geom.area0, "wetted_surface": prop_geom.wetted_surface,
+            "drag_coefficient": prop_geom.drag_coefficient,
+            "thrust_lever": prop_geom.thrust_lever}),
         "g": g, "depth": math.inf,
     }
     values = dict(
