@@ -74,8 +74,8 @@ def test_options_off_leave_the_model_unchanged(wigley):
 def test_thrust_below_g_trims_the_bow_up(wigley):
     """Zero speed (no Munk moment), thrust 1 MN on a line z_T = 1.75 m below G: the trim
     change is T z_T / C55 = +5.2e-4 rad (bow up: Chu's M_T = +T z_T, audit B.12), and it
-    reverses with the lever. Tolerance 5e-3: the tables' C55 (b = Q'' of a cubic spline)
-    against the exact hydrostatics, and second-order trim terms (~ theta = 5e-4)."""
+    reverses with the lever. Tolerance 1e-3: the tables' C55 (b = Q'' of a cubic spline)
+    against the exact hydrostatics and second-order trim terms (measured 3e-5)."""
     hull, nl, _ = wigley
     m = nl.model
     c55 = hull.hydrostatics.c55
@@ -84,16 +84,16 @@ def test_thrust_below_g_trims_the_bow_up(wigley):
         x = equilibrium(m, params={"model.thrust.on": 1.0, "model.thrust.hold_drag": 0.0,
                                    "model.thrust.force": thrust,
                                    "model.thrust.lever": sign * lever})
-        assert x[1] == pytest.approx(sign * thrust * lever / c55, rel=5e-3)
+        assert x[1] == pytest.approx(sign * thrust * lever / c55, rel=1e-3)
 
 
 def test_thrust_lifts_a_bow_up_ship(wigley):
     """Zero speed, an external moment trims the ship 0.02 rad bow up; a thrust of 1 MN along
     the body x axis through G (z_T = 0) then raises it by T sin(theta) / C33 = 3.0 mm
     (F_T = -T sin(theta), + down: the body x axis of a bow-up ship points upward, audit
-    B.12). Tolerance 2 %: the waterplane of the trimmed Wigley hull differs from the design
-    one at second order in theta (~theta^2 L^2 / T^2 ... measured 0.3 %), and the moment of the
-    lift about O (T sin(theta)^2 z_G, 1e-5 of the trimming moment)."""
+    B.12). Tolerance 2 %: the waterplane of the trimmed hull differs from the design one at
+    second order in theta (measured 0.25 % in all), and the moment of the lift about O
+    (T sin(theta)^2 z_G, 1e-5 of the trimming moment) changes the trim by < 1e-4."""
     hull, nl, _ = wigley
     m = nl.model
     hs = hull.hydrostatics
