@@ -266,3 +266,39 @@ def test_energy_rate_is_the_thrust_power(wigley):
         scale = abs(x[3]) * hull.rho * G * hull.hydrostatics.waterplane_area * 2.0
         assert abs(expected) > 1e3
         assert power == pytest.approx(expected, abs=1e-6 * scale)
+
+
+def test_drag_of_a_sunk_and_trimmed_centreplane(wigley):
+    """Heave 0.8 m down, trim 0.03 rad bow up, calm water at 6 m/s: the wetted centreplane of
+    the Wigley hull is the trapezoid of local depth l(x) = T + (Z - x sin(theta)) /
+    cos(theta) (keel to the surface along body z); the drag output is C_D q int l dx and the
+    moment is -C_D q int l [(T - l/2 - z_G) cos(theta) - x sin(theta)] dx (Chu (25a) about G,
+    the lever the vertical distance below G), by adaptive quadrature of the continuous
+    profile (the stations' Simpson rule is exact for these quadratics in x: rel 1e-10).
+    The moment stays bow down but is 22 % smaller than at the design waterline: sinking
+    0.8 m moves the wetted centroid (midway between surface and keel) 0.4 m up towards G
+    (-27 %), the bow-up trim adds 5 % (the deeper stern)."""
+    from scipy.integrate import quad
+
+    hull, nl, _ = wigley
+    m = nl.model
+    speed, heave, trim = 6.0, 0.8, 0.03
+    p = _vec(m, "parameters", {"model.drag.on": 1.0})
+    cd = p[m.index("parameters", "model.drag.coefficient")]
+    u = _vec(m, "inputs", {"ship.speed": speed})
+    x = np.zeros(m.nx)
+    x[0], x[1] = heave, trim
+    q = 0.5 * hull.rho * speed**2
+    c, s = math.cos(trim), math.sin(trim)
+    t, z_g, half = hull.draft, hull.cog[2], hull.length / 2
+
+    def depth(xx):
+        return t + (heave - xx * s) / c
+
+    drag = cd * q * quad(depth, -half, half)[0]
+    moment = -cd * q * quad(lambda xx: depth(xx) * ((t - depth(xx) / 2 - z_g) * c - xx * s),
+                            -half, half)[0]
+    assert _out(m, x, u, p, "propulsion.drag") == pytest.approx(drag, rel=1e-10)
+    assert _out(m, x, u, p, "load.drag.m") == pytest.approx(moment, rel=1e-10)
+    even_keel = -cd * q * hull.length * t * (t / 2 - z_g)
+    assert moment / even_keel == pytest.approx(0.78, abs=0.01)
