@@ -1,0 +1,133 @@
+"""Cheap 1-D piecewise-polynomial table lookups for CasADi SX models (exact, cheap Jacobians).
+
+A CasADi "bspline" interpolant evaluates a de Boor recursion per call and its derivatives are
+further interpolant calls (~30k instructions per call and output block in the nonlinear
+model). Here a table is a piecewise polynomial (a C2 cubic spline: the same not-a-knot
+interpolating spline as casadi's "bspline" and scipy's CubicSpline) split in two parts:
+
+* the cell index k = floor(u(x)) of the clamped argument x, u the fractional grid index
+  (arithmetic on a uniform grid, a piecewise-linear "linear" interpolant otherwise), and the
+  row of per-cell polynomial coefficients looked up AT THE INTEGER k in one vector-valued
+  "linear" interpolant over the grid 0, 1, ... (a call node in SX: casadi_interpn, one
+  direct index computation and a multiply-add per output; at an integer query it returns
+  the row exactly);
+* the polynomial in the local coordinate t = u - k (uniform) or (x - x_k) / (x_{k+1} - x_k),
+  an ordinary SX expression, so CasADi differentiates it exactly and cheaply.
+
+floor has zero derivative, so the coefficients are constants for differentiation. To keep
+CasADi from emitting derivative calls of the interpolant (which it does for any call node,
+even with a zero seed), the coefficient interpolant is declared non-differentiable
+(is_diff_in False, CasADi then gives NaN derivatives) and each coefficient is passed through
+floor once more: floor(m) * 2^e, with the coefficient stored as the integer m = c / 2^e
+(exact: 2^e is a fixed power of two per output column so that |m| < 2^52; the stored value
+is c rounded to 2^-52 of the column's largest magnitude). floor's derivative is the constant
+0, which CasADi's SX simplification multiplies into the NaN to give a structural zero: no
+derivative call is generated at all, and floor(m) = m exactly.
+
+The argument is clamped to the grid: beyond it the outputs are held at the end values (zero
+derivative), which callers extend (e.g. the linear continuation of the volume function).
+Values at the knots and the polynomial's continuity across them are exact to round-off
+(adjacent cells agree at the shared knot to a few ulp of the column's magnitude).
+"""
+
+from __future__ import annotations
+
+import math
+
+import casadi as ca
+import numpy as np
+import scipy.interpolate
+
+from seakeep_model.errors import SeakeepError
+
+_UNIFORM_RTOL = 1e-9      # grid spacings equal to this (relative) count as a uniform grid
+_INT_BITS = 52            # stored integers |m| < 2^52: exact in a double, and so is floor(m)
+
+
+def _encode(columns: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(integers m, scales 2^e) with columns ~= m * scale per column (exact power of two)."""
+    peak = np.max(np.abs(columns), axis=0)
+    exps = np.array([math.frexp(float(p))[1] - _INT_BITS if p > 0 else 0 for p in peak])
+    scale = np.ldexp(1.0, exps)
+    return np.rint(columns / scale), scale
+
+
+def _grid(grid, name: str) -> np.ndarray:
+    g = np.asarray(grid, dtype=float).ravel()
+    if g.size < 2 or not np.all(np.isfinite(g)) or np.any(np.diff(g) <= 0):
+        raise SeakeepError(f"lookup '{name}': the grid needs >= 2 finite, strictly increasing "
+                           "values")
+    return g
+
+
+def is_uniform(grid: np.ndarray) -> bool:
+    """True when the spacings of `grid` are equal to _UNIFORM_RTOL."""
+    d = np.diff(np.asarray(grid, dtype=float))
+    return bool(np.all(np.abs(d - d[0]) <= _UNIFORM_RTOL * abs(d[0])))
+
+
+def piecewise_polynomial(name: str, grid, coefficients) -> ca.Function:
+    """SX Function x -> (n_out,) of the piecewise polynomial on `grid` (G,).
+
+    coefficients: (deg+1, G-1, n_out) in scipy.interpolate.PPoly order (highest power first,
+    in the physical offset x - grid[k]). x is clamped to [grid[0], grid[-1]].
+    """
+    g = _grid(grid, name)
+    c = np.asarray(coefficients, dtype=float)
+    if c.ndim == 2:
+        c = c[:, :, None]
+    n_cells = g.size - 1
+    if c.ndim != 3 or c.shape[1] != n_cells or not np.all(np.isfinite(c)):
+        raise SeakeepError(f"lookup '{name}': coefficients must be finite, (deg+1, "
+                           f"{n_cells}, n_out); got {c.shape}")
+    deg, n_out = c.shape[0] - 1, c.shape[2]
+    width = np.diff(g)
+    uniform = is_uniform(g)
+    # coefficients of the local coordinate t in [0, 1]: a_j = c_j width^j
+    a = np.stack([c[deg - j] * width[:, None] ** j for j in range(deg + 1)])  # (deg+1, C, n)
+    cols = [a[j] for j in range(deg + 1)]
+    if not uniform:
+        cols += [g[:-1, None], (1.0 / width)[:, None]]
+    rows = np.concatenate(cols, axis=1)                       # (C, n_cols)
+    ints, scale = _encode(rows)
+    cell_grid = np.arange(n_cells, dtype=float)
+    if n_cells == 1:                                          # interpolant needs 2 points
+        cell_grid, ints = np.array([0.0, 1.0]), np.vstack([ints, ints])
+    table = ca.interpolant(f"{name}_cells", "linear", [cell_grid], ints.ravel().tolist(),
+                           {"lookup_mode": ["exact"], "is_diff_in": [False]})
+    x = ca.SX.sym("x")
+    xc = ca.fmin(ca.fmax(x, float(g[0])), float(g[-1]))
+    if uniform:
+        u = (xc - float(g[0])) * (n_cells / float(g[-1] - g[0]))
+    else:
+        index = ca.interpolant(f"{name}_index", "linear", [g], np.arange(g.size, dtype=float),
+                               {"lookup_mode": ["binary"], "is_diff_in": [False]})
+        u = index(xc)
+    k = ca.fmin(ca.fmax(ca.floor(u), 0.0), float(n_cells - 1))
+    row = table(k)
+    coef = [ca.floor(row[i]) * float(scale[i]) for i in range(rows.shape[1])]
+    if uniform:
+        t = u - k
+    else:
+        t = (xc - coef[-2]) * coef[-1]
+    out = []
+    for m in range(n_out):
+        val = coef[deg * n_out + m]
+        for j in range(deg - 1, -1, -1):
+            val = coef[j * n_out + m] + t * val
+        out.append(val)
+    return ca.Function(name, [x], [ca.vertcat(*out)], ["x"], ["y"])
+
+
+def cubic_spline(name: str, grid, values) -> ca.Function:
+    """SX Function x -> (n_out,) of the not-a-knot cubic interpolating splines of `values`
+    (n_out, G) (or (G,)) on `grid` (G,): the spline casadi's "bspline" interpolant builds,
+    C2, exact at the knots; x clamped to the grid."""
+    g = _grid(grid, name)
+    v = np.asarray(values, dtype=float).reshape(-1, g.size)
+    if not np.all(np.isfinite(v)):
+        raise SeakeepError(f"lookup '{name}': the values must be finite")
+    if g.size < 4:
+        raise SeakeepError(f"lookup '{name}': a not-a-knot cubic needs >= 4 grid points")
+    spline = scipy.interpolate.CubicSpline(g, v, axis=1, bc_type="not-a-knot")
+    return piecewise_polynomial(name, g, spline.c)
