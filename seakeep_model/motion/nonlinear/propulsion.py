@@ -38,14 +38,16 @@ X_G = x_G cos(theta) + z_G sin(theta) (as the weight's -m g X_G in model.py):
 Thrust along x' has no load per unit length along body z (Chu (36f)) and Chu neglects the drag
 loading, so the section loads of model.py are unchanged.
 
-Signs, settled by physical tests (tests/test_nonlinear_propulsion.py):
-* M_T = +T z_T: thrust below G trims a Wigley hull at 5 m/s bow up, and the trim change is
-  T z_T / (C55 - U^2 s0) (hydrostatic pitch stiffness less the Munk moment).
-* F_T = -T sin(theta): with the thrust line through G at an imposed bow-up trim the ship rises
-  by T sin(theta) / C33 relative to the same trim without thrust.
-* M_D: drag below G (Wigley, z_G = 2 m above the centreplane centroid 3.125 m) trims the bow
-  down by M_D / (C55 - U^2 s0); the moment reverses with the lever when G is below the
-  centroid (propulsion_terms on the same geometry).
+Signs (the OCR of (23), (24) is illegible), settled by physical tests
+(tests/test_nonlinear_propulsion.py, Wigley hull L = 100 m, T = 6.25 m, z_G = 2 m):
+* M_T = +T z_T: 1 MN at zero speed on a line 1.75 m below G trims the ship bow up by
+  T z_T / C55 = 5.24e-4 rad (measured to 3e-5), bow down with the lever reversed.
+* F_T = -T sin(theta): at an imposed bow-up trim of 0.02 rad, 1 MN through G raises the ship
+  by T sin(theta) / C33 = 3.0 mm (measured to 0.25 %) relative to the same trim without it.
+* M_D: the drag below G (centreplane centroid 3.125 m deep, 1.125 m below G) trims the bow
+  down: at 5 m/s, -1.93e-5 rad = M_D / C55 less 0.7 % (the Munk moment U^2 s0 lowers the
+  pitch stiffness), exactly as the same moment applied externally; the moment reverses when
+  G is below the centroid. All on (default C_D, z_T): +1.07e-5 rad at 5 m/s.
 
 Defaults (all options off: model.thrust.on = model.drag.on = 0, terms exactly 0):
 * C_D = C_T S / A_0 with C_T = 3.0e-3, S the wetted surface at the design waterline (girth of
