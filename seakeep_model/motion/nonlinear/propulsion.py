@@ -45,8 +45,8 @@ Signs (the OCR of (23), (24) is illegible), settled by physical tests
 * F_T = -T sin(theta): at an imposed bow-up trim of 0.02 rad, 1 MN through G raises the ship
   by T sin(theta) / C33 = 3.0 mm (measured to 0.25 %) relative to the same trim without it.
 * M_D: the drag below G (centreplane centroid 3.125 m deep, 1.125 m below G) trims the bow
-  down: at 5 m/s, -1.93e-5 rad = M_D / C55 less 0.7 % (the Munk moment U^2 s0 lowers the
-  pitch stiffness), exactly as the same moment applied externally; the moment reverses when
+  down: at 5 m/s by 1.93e-5 rad, 0.7 % more than M_D / C55 (the Munk moment U^2 s0 lowers
+  the pitch stiffness), exactly as the same moment applied externally; it reverses when
   G is below the centroid. All on (default C_D, z_T): +1.07e-5 rad at 5 m/s.
 
 Defaults (all options off: model.thrust.on = model.drag.on = 0, terms exactly 0):
