@@ -302,3 +302,25 @@ def test_drag_of_a_sunk_and_trimmed_centreplane(wigley):
     assert _out(m, x, u, p, "load.drag.m") == pytest.approx(moment, rel=1e-10)
     even_keel = -cd * q * hull.length * t * (t / 2 - z_g)
     assert moment / even_keel == pytest.approx(0.78, abs=0.01)
+
+
+def test_default_drag_coefficient_of_a_box():
+    """Box barge L = 60 m, B = 12 m, T = 3 m: wetted surface (bottom and sides, girth of the
+    offsets) L (B + 2T) = 1080 m^2 and centreplane L T = 180 m^2 exactly (Simpson of
+    constants), so C_D = 3e-3 x 1080 / 180 = 0.018; thrust line 0.6 T - z_G below G."""
+    from types import SimpleNamespace
+
+    from seakeep_model.strip.ship import station_weights
+
+    hull = load_hull("box")
+    secs = hull.sections
+    x = np.array([s.x for s in secs])
+    stations = SimpleNamespace(x=x, weights=station_weights(x),
+                               draft=np.array([max(float(s.z[0]), 0.0) for s in secs]),
+                               deck=np.array([-float(s.z[-1]) for s in secs]))
+    geom = propulsion_geometry(hull, stations)
+    length, beam, draft = hull.length, hull.beam, hull.draft
+    assert geom.wetted_surface == pytest.approx(length * (beam + 2 * draft), rel=1e-12)
+    assert geom.area0 == pytest.approx(length * draft, rel=1e-12)
+    assert geom.drag_coefficient == pytest.approx(3e-3 * (beam + 2 * draft) / draft, rel=1e-12)
+    assert geom.thrust_lever == pytest.approx(0.6 * draft - hull.cog[2], rel=1e-12)
