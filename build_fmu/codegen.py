@@ -86,6 +86,41 @@ def provides_derivatives(model) -> bool:
     return sum(f.n_instructions() for f in funcs[1:]) <= DERIVATIVE_INSTRUCTION_LIMIT
 
 
+def affine_zero_parameters(model) -> tuple[int, ...] | None:
+    """When the model is affine in the state: the indices i of the parameters p[i] that must
+    be 0 for it (the linear model's quadratic roll damping), () if it always is, None if
+    never. Affine means ode_jac_x independent of x and of every input but ship.speed (whose
+    changes make the FMU refresh its Newton matrix, as parameter changes do), so that one
+    Newton iteration with the matrix of the step is exact (fmu_src/sk_integrator.c).
+
+    Exact and structural, on the SX expression: casadi.depends_on after substituting 0 for
+    the parameters of the set, which CasADi simplifies away (0 * a -> 0). The set is minimal:
+    from every parameter the Jacobian depends on, each is dropped if the rest still suffice.
+    Non-SX (MX) Jacobians are never taken as affine."""
+    f = getattr(model, "ode_jac_x", None)
+    if f is None or not f.is_a("SXFunction"):
+        return None
+    x, u, p = (ca.SX.sym(n, f.size1_in(i)) for i, n in enumerate("xup"))
+    jac = f(x, u, p)
+    names = [v.name for v in model.inputs]
+    if any(names[i] != "ship.speed" and ca.depends_on(jac, u[i]) for i in range(u.numel())):
+        return None
+
+    def free_of_x(zero: list[int]) -> bool:
+        if not zero:
+            return not ca.depends_on(jac, x)
+        sub = ca.substitute(jac, ca.vertcat(*[p[i] for i in zero]), ca.DM.zeros(len(zero)))
+        return not ca.depends_on(sub, x)
+
+    zero = [i for i in range(p.numel()) if ca.depends_on(jac, p[i])]
+    if not free_of_x(zero):
+        return None
+    for i in list(zero):
+        if free_of_x([k for k in zero if k != i]):
+            zero.remove(i)
+    return tuple(zero)
+
+
 def generate_casadi(model, directory: Path) -> None:
     """skm_casadi.c/.h with skm_ode, skm_out and the Jacobians skm_ode_jac_x/u/p,
     skm_out_jac_x/u/p (dense outputs). SX functions are re-built with common-subexpression
@@ -160,6 +195,8 @@ def generate_model_data(model, table: VariableTable, model_name: str, token: str
     for name in _functions(model):
         lines.append(f"static const long long *{name}_sp(long long i) "
                      f"{{ return {PREFIX}{name}_sparsity_out(i); }}")
+    affine = affine_zero_parameters(model)
+    lines.append(_array("AFFINE_ZERO", affine or (), "int"))
     roles = ", ".join(str(table.roles.get(r, -1)) for r in ROLES)
     excs = ", ".join(str(o) for o in table.excitation_offsets)
     lines.append(f"""
@@ -174,7 +211,8 @@ const sk_model SK_MODEL = {{
     {c_double(g)}, {c_double(depth)},
     {{{PREFIX}ode, {PREFIX}ode_work, ode_sp}},
     {{{PREFIX}ode_jac_x, {PREFIX}ode_jac_x_work, ode_jac_x_sp}},
-    {{{PREFIX}out, {PREFIX}out_work, out_sp}}
+    {{{PREFIX}out, {PREFIX}out_work, out_sp}},
+    {-1 if affine is None else len(affine)}, AFFINE_ZERO
 }};
 """)
     if provides_derivatives(model):

@@ -178,6 +178,8 @@ sk_instance *sk_new(const sk_model *m, const char *name, int is_cs, sk_log_fn lo
         return NULL;
     }
     strcpy(s->name, name ? name : "");
+    /* one Newton iteration per stage when the model is affine (see sk_model.h) */
+    sk_sdirk_set_affine(&s->sdirk, m->naffine_zero, m->affine_zero, s->v + OFF_P(m));
     for (k = 0; k < m->nvars; k++) s->start_v[m->vars[k].offset] = m->vars[k].start;
     set_starts(s);
     return s;

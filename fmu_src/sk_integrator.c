@@ -4,7 +4,8 @@
  *     x1 = x + h ((1 - g) K1 + g K2)              (stiffly accurate: x1 = stage 2 value)
  * Each stage value Y solves Y = x + h a + g h f(t_s, Y), by simplified Newton iterations
  * with the matrix I - g h J, iterated until the corrections are below rtol of the stage
- * terms (for a linear model one iteration is exact; the second confirms convergence).  On
+ * terms (for a linear model one iteration is exact; the second confirms convergence, so a
+ * model declared affine, sk_sdirk_set_affine, with the exact matrix takes one).  On
  * convergence the stage derivative is taken from the stage equation, K = (Y - base) / (g h),
  * which saves one evaluation of f per stage.
  *
@@ -25,6 +26,7 @@
  * nnz(L + U) instead of n^2 (wigley, 81 states: ~600 instead of 6561). */
 #include "sk_integrator.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -39,6 +41,7 @@ int sk_sdirk_init(sk_sdirk *s, int n)
     s->newton_max = 8;
     s->newton_fast = 4;
     s->rtol = 1e-12;
+    s->naffine = -1;
     s->J = calloc(nn * nn, sizeof(double));
     s->M = calloc(nn * nn, sizeof(double));
     s->k1 = calloc(nn, sizeof(double));
@@ -76,7 +79,25 @@ void sk_sdirk_free(sk_sdirk *s)
     s->lu_valid = 0;
 }
 
-void sk_sdirk_invalidate(sk_sdirk *s) { s->lu_valid = 0; }
+void sk_sdirk_invalidate(sk_sdirk *s) { s->lu_valid = 0; s->lu_exact = 0; }
+
+void sk_sdirk_set_affine(sk_sdirk *s, int nzero, const int *zero, const double *p)
+{
+    s->naffine = nzero;
+    s->affine_zero = zero;
+    s->affine_p = p;
+    s->lu_exact = 0;
+}
+
+/* the model is affine at the present parameters (see sk_sdirk_set_affine) */
+static int is_affine(const sk_sdirk *s)
+{
+    int i;
+    if (s->naffine < 0) return 0;
+    for (i = 0; i < s->naffine; i++)
+        if (s->affine_p[s->affine_zero[i]] != 0.0) return 0;
+    return 1;
+}
 
 int sk_lu_factor(int n, double *A, int *piv)
 {
@@ -125,6 +146,7 @@ static int factorise(sk_sdirk *s, double gh)
     int *deg = s->piv;   /* scratch until the pivots are recorded */
     s->n_lu++;
     s->lu_valid = 0;
+    s->lu_exact = 0;
     for (i = 0; i < n; i++) deg[i] = 0;
     for (i = 0; i < n; i++)
         for (j = i + 1; j < n; j++)
@@ -200,11 +222,40 @@ static int refresh_matrix(sk_sdirk *s, sk_jac_fn jac, void *ctx, double t, const
                           double gh)
 {
     s->lu_valid = 0;
+    s->lu_exact = 0;
     if (jac(ctx, t, x, s->J)) return 2;
     s->n_jac++;
     if (factorise(s, gh)) return 3;
     s->refresh = 0;
+    s->lu_exact = is_affine(s);   /* J(t, x) is then J everywhere, for this step size */
     return 0;
+}
+
+/* One Newton iteration from Y with K = f(ts, Y) on entry, fused with the solve: the gathered
+ * residual with the forward substitution, the back substitution with the update of Y and
+ * K = (Y - base) / gh (the operations of solve_stage's iteration, in the same order, in two
+ * passes instead of five).  1 if Y is no longer finite. */
+static int solve_exact(sk_sdirk *s, double gh, const double *base, double *K)
+{
+    int n = s->n, i, q, bad = 0;
+    double *c = s->c, *Y = s->Y;
+    for (i = 0; i < n; i++) {
+        int g = s->gather[i];
+        double sum = -(Y[g] - base[g] - gh * K[g]);
+        for (q = s->lp[i]; q < s->lp[i + 1]; q++) sum -= s->lx[q] * c[s->li[q]];
+        c[i] = sum;
+    }
+    for (i = n - 1; i >= 0; i--) {
+        int o = s->ord[i];
+        double sum = c[i], y;
+        for (q = s->up[i]; q < s->up[i + 1]; q++) sum -= s->ux[q] * c[s->ui[q]];
+        c[i] = sum * s->dinv[i];
+        y = Y[o] + c[i];
+        Y[o] = y;
+        K[o] = (y - base[o]) / gh;
+        bad |= !(fabs(y) <= DBL_MAX);
+    }
+    return bad;
 }
 
 /* Solve Y = base + gh f(ts, Y) for Y (initial guess in s->Y); K = f(ts, Y) on exit.
@@ -213,6 +264,14 @@ static int solve_stage(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, dou
                        double gh, const double *base, double *K, int *fresh)
 {
     int n = s->n, it, i, k, rc, refreshed = 0;
+    if (s->lu_exact && s->lu_gh == gh) {
+        /* affine model, exact matrix: one iteration solves the (linear) stage equation */
+        if (rhs(ctx, ts, s->Y, K)) return 2;
+        s->n_rhs++;
+        if (solve_exact(s, gh, base, K)) return 1;
+        s->n_exact++;
+        return 0;
+    }
     for (;;) {
         double emax_prev = HUGE_VAL;
         for (it = 0; it < s->newton_max; it++) {
@@ -277,8 +336,10 @@ int sk_sdirk_step(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, double t
     rc = solve_stage(s, rhs, jac, ctx, t + gh, gh, x, s->k1, &fresh);   /* = ts[0] */
     if (rc) { s->refresh = 1; return rc; }
     /* stage 2: Y2 = x + (1-g) h K1 + g h K2 */
-    for (i = 0; i < n; i++) s->z[i] = x[i] + (1.0 - SK_GAMMA) * h * s->k1[i];
-    for (i = 0; i < n; i++) s->Y[i] = x[i] + h * s->k1[i];   /* explicit predictor */
+    for (i = 0; i < n; i++) {
+        s->z[i] = x[i] + (1.0 - SK_GAMMA) * h * s->k1[i];
+        s->Y[i] = x[i] + h * s->k1[i];   /* explicit predictor */
+    }
     rc = solve_stage(s, rhs, jac, ctx, t + h, gh, s->z, s->k2, &fresh);
     if (rc) { s->refresh = 1; return rc; }
     memcpy(x, s->Y, (size_t)n * sizeof(double));

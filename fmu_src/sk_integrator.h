@@ -32,6 +32,12 @@ typedef struct {
     int *lp, *li, *up, *ui;   /* row pointers (n+1) and columns of L (strict) and U (strict) */
     double *lx, *ux, *dinv;   /* their values; 1 / diagonal of U */
     long n_steps, n_rhs, n_jac, n_lu;  /* statistics */
+    /* affine model (sk_sdirk_set_affine): one Newton iteration with the exact matrix */
+    int naffine;                /* -1: not affine; else affine when p[affine_zero[i]] == 0 */
+    const int *affine_zero;
+    const double *affine_p;
+    int lu_exact;               /* the factors are the exact Newton matrix of this step */
+    long n_exact;               /* statistics: stages solved by that one iteration */
 } sk_sdirk;
 
 int sk_sdirk_init(sk_sdirk *s, int n);   /* 0 on success, -1 if out of memory */
@@ -39,6 +45,15 @@ void sk_sdirk_free(sk_sdirk *s);
 /* Forget the factors: the next step evaluates the Jacobian and factorises again (call when
  * parameters, inputs the Jacobian depends on, or the state history change). */
 void sk_sdirk_invalidate(sk_sdirk *s);
+
+/* Declare the model affine in the state (the Jacobian independent of x, and of everything
+ * else that changes without sk_sdirk_invalidate) whenever p[zero[i]] == 0 for i < nzero
+ * (nzero = 0: always; -1: never, the default).  p and zero must outlive s; p is read when
+ * the matrix is refreshed.  The matrix of an affine model, refreshed for this step size and
+ * not invalidated since, is the exact Newton matrix: every stage then takes one Newton
+ * iteration, which solves the linear stage equation (to rounding), instead of iterating
+ * until the correction is below rtol (two iterations for a linear model). */
+void sk_sdirk_set_affine(sk_sdirk *s, int nzero, const int *zero, const double *p);
 
 /* One step t -> t + h of x (in place). Returns 0 on success, 1 if Newton did not converge
  * (x unchanged), 2 if the rhs/jacobian failed, 3 if the Newton matrix is singular. */

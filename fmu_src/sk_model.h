@@ -65,6 +65,13 @@ typedef struct {
     const double *exc_re, *exc_im;
     double g, depth;             /* m/s^2; water depth m (HUGE_VAL = deep) */
     sk_function ode, jac_x, out;
+    /* The model is affine in the state (ode_jac_x independent of x, and of every input but
+     * ship.speed, whose changes refresh the Newton matrix) when the parameters
+     * p[affine_zero[i]], i < naffine_zero, are all 0; naffine_zero = 0: always, -1: never.
+     * Found exactly from the CasADi expression by build_fmu/codegen.py; used by the
+     * integrator to accept one Newton iteration with the exact matrix (sk_integrator.h). */
+    int naffine_zero;
+    const int *affine_zero;
 } sk_model;
 
 extern const sk_model SK_MODEL;  /* defined in the generated model_data.c (const) */
