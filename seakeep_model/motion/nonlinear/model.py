@@ -73,7 +73,7 @@ Per strip x_i, per time step (tables.py for the section functions):
   I_O = I_yy,G + m (x_G^2 + z_G^2), the centripetal term m (z_G cos - x_G sin) theta'^2 in
   heave, weight m g at G.
 * roll: I' phi'' = -m g [GZ(phi) + (GM(t) - GM_0) sin(phi)] - B1 phi' - Bq |phi'| phi' + K_ext,
-  GZ(phi) the hull's calm-water GZ curve (fixed trim; as a cubic B-spline of its integral
+  GZ(phi) the hull's calm-water GZ curve (fixed trim; as a cubic spline of its integral
   Pi(phi), GZ = Pi'), GM(t) = BM + z_G - z_B of the instantaneous wetted sections
   (I_T = sum b(h_i)^3 / 12, the volume and centroid of the wetted sections), GM_0 its calm
   value: the crest/trough passage along the hull varies GM and drives parametric roll. The
@@ -110,9 +110,13 @@ the components); no surge, sway, yaw; roll is not wave-excited (parametric only)
 kinematics above the calm level are extrapolated (e^{-kD}, D < 0 in a crest; no stretching);
 input rates (a changing wave.omega) are not differentiated.
 
-Tables are cubic B-splines (casadi.interpolant "bspline"): the area, first moment, width and
-added mass are C1 or C2 in h, so Newton's Jacobian is continuous except where the section
-itself has a corner (flat keel, deck edge).
+Tables are not-a-knot cubic interpolating splines (the splines casadi's "bspline" interpolant
+builds, same values) evaluated as piecewise polynomials (lookup.py): the per-cell coefficients
+come from one table lookup at the cell index floor((h - h_0)/dh), the cubic in the local
+coordinate is SX, so A = Q', b = Q'' and the Jacobian are exact derivatives at a few hundred
+instructions per station and table (no interpolant derivative calls). The area, first moment,
+width and added mass are C1 or C2 in h, so Newton's Jacobian is continuous except where the
+section itself has a corner (flat keel, deck edge).
 """
 
 from __future__ import annotations
@@ -127,6 +131,7 @@ import scipy.interpolate
 
 from seakeep_model.errors import SeakeepError
 from seakeep_model.motion.excitation import ExcitationTable
+from seakeep_model.motion.nonlinear.lookup import cubic_spline
 from seakeep_model.motion.nonlinear.propulsion import (
     PROPULSION_OUTPUTS,
     propulsion_geometry,
@@ -184,12 +189,6 @@ class NonlinearModel:
     strips: ca.Function
     energy: ca.Function
     info: dict = field(default_factory=dict)
-
-
-def _bspline(name: str, grid: np.ndarray, values: np.ndarray) -> ca.Function:
-    """1-D cubic B-spline interpolant of values (n_out, G) on grid (G,) (outputs stacked)."""
-    v = np.asarray(values, dtype=float).reshape(-1, len(grid))
-    return ca.interpolant(name, "bspline", [np.asarray(grid, float)], v.T.ravel().tolist())
 
 
 def _clamp(v, lo: float, hi: float):
@@ -275,19 +274,19 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     has0 = a0 > 1e-9 * max(float(a0.max()), 1e-300)
     kappa = np.where(has0[:, None], tb.a33 / np.where(has0, a0, 1.0)[:, None], 1.0)
     beta = np.where(has0[:, None], tb.b33 / np.where(has0, a0, 1.0)[:, None], 0.0)
-    f_kappa = _bspline("nl_kappa", tb.omega, kappa)
-    f_beta = _bspline("nl_beta", tb.omega, beta)
+    f_kappa = cubic_spline("nl_kappa", tb.omega, kappa)
+    f_beta = cubic_spline("nl_beta", tb.omega, beta)
     hs = ca.SX.sym("h")
     hsc = _clamp(hs, float(tb.h[0]), float(tb.h[-1]))
     f_geo = []
     for i in range(n_st):
-        spline = _bspline(f"nl_geo{i}", tb.h, np.vstack([tb.q[i], tb.moments[i, 2:]]))
+        spline = cubic_spline(f"nl_geo{i}", tb.h, np.vstack([tb.q[i], tb.moments[i, 2:]]))
         geo_i = spline(hsc)
         q_i = geo_i[0] + float(tb.a_full[i]) * ca.fmax(hs - float(tb.h[-1]), 0.0)  # submerged
         a_i = ca.jacobian(q_i, hs)
         f_geo.append(ca.Function(f"nl_section{i}", [hs],
                                  [q_i, a_i, ca.jacobian(a_i, hs), geo_i[1:]]))
-    f_am = [_bspline(f"nl_am{i}", tb.h_am, tb.a33_inf[i][None, :]) for i in range(n_st)]
+    f_am = [cubic_spline(f"nl_am{i}", tb.h_am, tb.a33_inf[i][None, :]) for i in range(n_st)]
     zs = tb.z_scale
     dh = float(tb.h[1] - tb.h[0])
     b_floor = 1e-3 * float(np.max(tb.b_exact))   # m: below it the Smith factor is not used
@@ -300,7 +299,7 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     gzs = np.concatenate([-gz_half[:0:-1], gz_half])
     pi_vals = scipy.interpolate.CubicSpline(phis, gzs).antiderivative()(phis)
     pi_vals -= pi_vals[len(deg) - 1]
-    f_pi = _bspline("nl_gz_potential", phis, pi_vals[None, :])
+    f_pi = cubic_spline("nl_gz_potential", phis, pi_vals[None, :])
 
     # ---- variables -------------------------------------------------------------------
     dofs = ("heave", "pitch", "roll")
@@ -601,7 +600,8 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
         "heave_natural_frequency": float(omega_ref) if opt.omega_ref is None else None,
         "tables": {"immersion_step": float(tb.h[1] - tb.h[0]),
                    "added_mass_step": float(tb.h_am[1] - tb.h_am[0]),
-                   "interpolation": "casadi bspline (cubic)", "moment_series": N_MOMENTS},
+                   "interpolation": "not-a-knot cubic splines as piecewise polynomials "
+                                    "(lookup.cubic_spline)", "moment_series": N_MOMENTS},
         "wave": "one regular deep-water wave (wave.amplitude/.omega/.heading inputs)",
         "added_mass": "a33_inf(x, h) (Lewis/close-fit) scaled to a33(x, |w_e|)",
         "radiation_damping": "ordinary strip b33(x, |w_e|) on the relative velocity "

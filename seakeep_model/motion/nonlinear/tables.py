@@ -7,7 +7,7 @@ for the polygon of the section (starboard offsets mirrored):
 
 * Q(h) = int_{-inf}^{h} A(s) ds = h A(h) + S(h)   (m^3 per m: the "volume function")
   with A(h) the wetted area below the local surface and S(h) = int int z dA its first moment
-  about the design waterline (z down). The model uses the cubic B-spline of Q and DERIVES
+  about the design waterline (z down). The model uses the cubic spline of Q and DERIVES
   A = Q', S = Q - h Q' and the waterline width b = Q'', so that dS/dh = -h dA/dh holds exactly:
   the buoyancy force and moment are then exactly the gradient of a potential (energy
   conservation, and a symmetric restoring Jacobian). Q is C2 (b is continuous, piecewise
@@ -15,7 +15,7 @@ for the polygon of the section (starboard offsets mirrored):
   section is fully submerged and Q is continued linearly (A constant, b = 0); below the
   bottom it is dry (Q = A = S = 0).
 * moments M_n(h) = int int (z / z_scale)^n dA, n = 0..N (for the depth attenuation of the
-  Froude-Krylov pressure, see model.py), cubic B-splines.
+  Froude-Krylov pressure, see model.py), cubic splines.
 * b_exact(h): the exact wetted width 2 y(-h) (for checks; the model uses Q'').
 * a33_inf(h): the infinite-frequency (Lewis / close-fit, "reflected body") heave added mass
   per unit length of the section clipped at h, from `seakeep_model.sections` (method "auto"),
