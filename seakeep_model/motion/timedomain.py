@@ -19,6 +19,9 @@ travelled distance x_s = int U dt (exact for piecewise-linear U) for the wave ph
 excitation and local wave elevations from `seakeep_model.motion.excitation` (what the FMU
 runtime computes), the excitation (not the elevations: the sea is there, only its force is
 ramped) multiplied by the FMU's start-up ramp `excitation_ramp` over `ramp_time` seconds;
+for the nonlinear model, the sea at its stations (`wave.station.*`, from
+`seakeep_model.motion.nonlinear.station_waves`, what fmu_src/sk_station_waves.c computes),
+ramped the same way;
 fin/rudder/external inputs from constants or callables of t.
 
 `harmonic_response` gives the frequency-domain steady state of the same database,
@@ -114,11 +117,21 @@ class InputBuilder:
         self.user = dict(inputs or {})
         for key in self.user:
             if key not in self.names or key == "ship.speed" or key.startswith(
-                    ("excitation.", "wave.elevation.")):
+                    ("excitation.", "wave.elevation.", "wave.station.")):
                 raise SeakeepError(f"simulate: '{key}' is not a settable model input")
         pts = dict(points if points is not None else model.info.get("points", {}))
         self.points = {n[len("wave.elevation."):]: pts[n[len("wave.elevation."):]]
                        for n in self.names if n.startswith("wave.elevation.")}
+        # the nonlinear model's sea at its stations (seakeep_model.motion.nonlinear.station_waves)
+        info = model.info or {}
+        spec = info.get("station_waves") or (info.get("nonlinear") or {}).get("station_waves")
+        self.stations = None
+        if spec and waves is not None:
+            from seakeep_model.motion.nonlinear.station_waves import StationSea
+
+            self.stations = StationSea.of(waves, spec["x"], spec["n_basis"])
+            self.i_station = self.names.index(spec["first_input"])
+            self.n_station = int(spec["n_inputs"])
 
     def __call__(self, t) -> np.ndarray:
         """(T, nu) inputs at times t."""
@@ -132,9 +145,10 @@ class InputBuilder:
         if self.waves is not None:
             ramp = excitation_ramp(t, self.ramp_time)
             dist = self.schedule.distance(t)
-            i0 = self.names.index("excitation.force.x")
+            has_exc = "excitation.force.x" in self.names
+            i0 = self.names.index("excitation.force.x") if has_exc else 0
             # RAOs are interpolated at each time's speed: group equal speeds (usually one)
-            for s in np.unique(speed):
+            for s in np.unique(speed) if has_exc else ():
                 sel = speed == s
                 f = excitation_force(self.model.excitation, self.waves, t[sel], float(s),
                                      distance=dist[sel])
@@ -142,6 +156,9 @@ class InputBuilder:
             for name, (xp, yp, _zp) in self.points.items():
                 col = self.names.index(f"wave.elevation.{name}")
                 u[:, col] = wave_elevation(self.waves, t, xp, yp, distance=dist)
+            if self.stations is not None:   # ramped like the excitation (station_waves.py)
+                u[:, self.i_station:self.i_station + self.n_station] = self.stations.values(
+                    t, dist, speed, ramp)
         return u
 
 

@@ -12,8 +12,11 @@ switched by the Boolean parameter model.nonlinear (DESIGN: "model.nonlinear (Boo
 * outputs: the union by name; an output both models have is the active model's; one that
   only one model has is that model's value (frozen states of the inactive one: constant).
 * excitation, radiation and any other field: the linear model's (the runtime needs them).
-The nonlinear model is for one regular wave: with model.nonlinear = 1 an irregular sea
-(sea.* parameters) reaches only the linear states, which are frozen -- i.e. it is ignored.
+Waves: the regular wave inputs reach both models; the irregular sea (sea.* parameters) reaches
+the linear model through its excitation.* inputs and the nonlinear model through its hidden
+internal inputs wave.station.* (the sea at its stations, station_waves.py; filled by the
+runtime once per stage time), so with model.nonlinear = 1 the nonlinear model feels the sea
+and the regular wave together, as the linear model does.
 """
 
 from __future__ import annotations
@@ -42,8 +45,8 @@ def combine_with_linear(linear: SymbolicModel, nonlinear: SymbolicModel,
 
     inputs = union(linear.inputs, nonlinear.inputs)
     flag = Variable("model.nonlinear", "1", "1: large-amplitude heave-pitch-roll model "
-                    "(one regular wave); 0: linear 6-DOF model", float(bool(nonlinear_on)),
-                    "parameter", "fixed", 0.0, 1.0)
+                    "(regular wave and irregular sea); 0: linear 6-DOF model",
+                    float(bool(nonlinear_on)), "parameter", "fixed", 0.0, 1.0)
     params = union(linear.parameters, nonlinear.parameters) + (flag,)
     outputs = union(linear.outputs, nonlinear.outputs)
 

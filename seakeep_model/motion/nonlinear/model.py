@@ -19,6 +19,27 @@ in the phase (a speed change keeps the phase continuous). Sectional forces use t
 elevation (exact in head and following seas; in oblique seas the variation across the beam is
 neglected).
 
+Irregular sea (option wave_basis = M, default 5; 0 leaves it out): the internal inputs
+wave.station.* (station_waves.py; filled once per stage time by the runtime: that module in
+the Python simulator, fmu_src/sk_station_waves.c in the FMU, from the sea.* components) give
+per station the sea's elevation at the nominal earth point x_i (+ travel), its slope
+d zeta/dX (the section's surface point X_i moves by X_i - x_i = x_i (cos theta - 1)
+- h0 sin theta under pitch: zeta(X_i) ~ zeta_i + slope (X_i - x_i)), and, split over M basis
+wave numbers kappa_m (Chebyshev nodes of the components' k range, Lagrange weights in k), the
+elevation and the vertical and horizontal surface velocities with their rates. The regular
+wave stays exact in CasADi (its k, its own X_i: the regular-wave results are those without
+the sea inputs, to the rounding of w_r = a^2 |w_e| / a^2); the sea adds, per basis m, the same k-dependent terms (`wave_k`:
+e^{-k r0}, G, the Smith factor, one function used for the wave's k and each kappa_m):
+Froude-Krylov rho g kappa_m zeta_m e^{-kappa_m r0} G(kappa_m) and orbital velocity
+e^{-kappa_m r0} smith(kappa_m) (vx_m sin(theta) - vz_m cos(theta)); the inputs' rates enter
+the directional time derivatives (m', v_w, h). Approximations of the sea part: the basis
+interpolation of the k dependence (M = 5: <= 0.12 % of e^{-kD} for k D <= 3), the
+displacement X_i - x_i only through the slope in the immersion h (in the Froude-Krylov term
+and the velocities the nominal station values: relative error O(k (X_i - x_i))).
+Representative frequency with a sea: the energy-weighted mean encounter frequency
+(sum a_j^2 |w_e,j| + a^2 |w_e|) / (sum a_j^2 + a^2) of the sea's components and the wave
+(the inputs wave.station.energy, .energy_omega, computed at the current speed).
+
 Per strip x_i, per time step (tables.py for the section functions):
 * local immersion h_i = (Z + zeta(X_i) - x_i sin(theta)) / cos(theta), the height of the
   local surface above the design waterline along the section's z axis; the surface point is
@@ -105,8 +126,8 @@ section is fully submerged: buoyancy constant, width 0, added mass held at its d
 The wave orbital velocity in w uses the Smith factor of the section frozen at its deck-edge
 value once the deck is under water.
 
-Limitations: one regular deep-water wave (no irregular sea: the runtime would have to pass
-the components); no surge, sway, yaw; roll is not wave-excited (parametric only); the wave
+Limitations: deep water; long-crested or short-crested seas felt along the centreline only
+(no variation across the beam, no sway/yaw/roll excitation); no surge, sway, yaw; roll is not wave-excited (parametric only); the wave
 kinematics above the calm level are extrapolated (e^{-kD}, D < 0 in a crest; no stretching);
 input rates (a changing wave.omega) are not differentiated.
 
@@ -138,6 +159,11 @@ from seakeep_model.motion.nonlinear.propulsion import (
     propulsion_parameters,
     propulsion_terms,
 )
+from seakeep_model.motion.nonlinear.station_waves import (
+    BASIS_QUANTITIES,
+    QUANTITIES,
+    input_names,
+)
 from seakeep_model.motion.nonlinear.tables import N_MOMENTS, ImmersionTables, build_tables
 from seakeep_model.motion.radiation import RadiationStateSpace
 from seakeep_model.symbolic.model import SymbolicModel, Variable
@@ -159,6 +185,8 @@ class NonlinearOptions:
     added-mass tables ("auto", "lewis", "frank"). tables: prebuilt ImmersionTables.
     propulsion: False leaves Chu's thrust and profile drag (propulsion.py) out of the
     equations and parameters altogether (True: in, switched off by their parameters).
+    wave_basis: M, the number of basis wave numbers of the irregular sea's station inputs
+    (station_waves.py; 0: no sea inputs, the regular wave only).
     """
 
     speed: float = 0.0
@@ -174,6 +202,7 @@ class NonlinearOptions:
     sections_method: str = "auto"
     tables: ImmersionTables | None = None
     propulsion: bool = True
+    wave_basis: int = 5
 
 
 @dataclass
@@ -324,6 +353,20 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
         Variable("force.external.k", "N.m", "external roll moment", 0.0, "input"),
         Variable("force.external.m", "N.m", "external pitch moment (+ bow up)", 0.0, "input"),
     ]
+    # the irregular sea at the stations (internal, filled by the runtime: station_waves.py)
+    n_basis = int(opt.wave_basis)
+    if n_basis < 0:
+        raise SeakeepError(f"nonlinear model: wave_basis = {n_basis} must be >= 0")
+    sea_names = input_names(n_st, n_basis) if n_basis else []
+    sea_units = {"kappa": "rad/m", "energy": "m2", "energy_omega": "m2.rad/s", "slope": "1",
+                 "zeta_rate": "m/s", "slope_rate": "1/s", "zeta": "m", "vz": "m/s",
+                 "vx": "m/s", "vz_rate": "m/s2", "vx_rate": "m/s2"}
+    i_sea = len(inputs)
+    for name in sea_names:
+        parts = name.split(".")
+        q = parts[2] if parts[2] in ("kappa", "energy", "energy_omega") else parts[3]
+        inputs.append(Variable(name, sea_units[q], "irregular sea at the stations "
+                               "(station_waves.py)", 0.0, "internal"))
     omega_ref = float(opt.omega_ref) if opt.omega_ref else None
     # calm-water GM from the tables (consistent with the model's GM(t))
     j0 = int(np.argmin(np.abs(tb.h)))
@@ -388,6 +431,25 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     omega_e = om - kc * speed
     w_rep = ca.if_else(om > 0, _clamp(ca.fabs(omega_e), w_lo, w_hi),
                        _clamp(pi["model.hydro.omega_ref"], w_lo, w_hi))
+    if n_basis:   # the energy-weighted mean |w_e| of the sea's components and the wave (a
+        # wave of amplitude 0 but omega > 0 keeps a tiny weight: |w_e| as without the sea)
+        e_sea, e_om = ui["wave.station.energy"], ui["wave.station.energy_omega"]
+        a2 = ca.if_else(om > 0, ca.fmax(amp**2, 1e-200), 0.0)
+        w_mix = (e_om + a2 * ca.fabs(omega_e)) / ca.fmax(e_sea + a2, 1e-300)
+        w_rep = ca.if_else(e_sea + a2 > 0, _clamp(w_mix, w_lo, w_hi),
+                           _clamp(pi["model.hydro.omega_ref"], w_lo, w_hi))
+    kb = [ui[f"wave.station.kappa.b{m}"] for m in range(n_basis)]
+
+    def sea_at(i: int) -> dict:
+        """Station i's sea inputs: slope, zeta_rate, slope_rate, and lists per basis."""
+        if not n_basis:
+            return {}
+        base = i_sea + n_basis + 2 + i * (len(QUANTITIES) + len(BASIS_QUANTITIES) * n_basis)
+        d = {q: u[base + j] for j, q in enumerate(QUANTITIES)}
+        b0 = base + len(QUANTITIES)
+        for j, q in enumerate(BASIS_QUANTITIES):
+            d[q] = [u[b0 + len(BASIS_QUANTITIES) * m + j] for m in range(n_basis)]
+        return d
     kap = f_kappa(w_rep)
     bet = f_beta(w_rep)
     c, s = ca.cos(th), ca.sin(th)
@@ -404,34 +466,64 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     ends = {}
     for i in range(n_st):
         xi, wi = float(xs[i]), float(wq[i])
-        h0 = (zz + zeta_at(xi * c) - xi * s) / c
+        sea = sea_at(i)
+        if sea:   # the sea at the nominal earth point x_i (+ travel), by its slope beside it
+            zeta_nom = sum(sea["zeta"][1:], sea["zeta"][0])
+
+            def sea_zeta(xe_, zeta_nom=zeta_nom, slope=sea["slope"], xi=xi):
+                return zeta_nom + slope * (xe_ - xi)
+        else:
+            def sea_zeta(xe_):
+                return 0.0
+        h0 = (zz + (zeta_at(xi * c) + sea_zeta(xi * c)) - xi * s) / c
         xe = xi * c - h0 * s
-        zeta = zeta_at(xe)
+        zeta_reg = zeta_at(xe)
+        zeta = zeta_reg + sea_zeta(xe)
         h = (zz + zeta - xi * s) / c
         qv, area, width, geo_hi = f_geo[i](h)
         first = qv - h * area
-        # Froude-Krylov depth attenuation: G = int int exp(-k cos(th) z) dA by the moment series
-        big_g = _series(area, first, geo_hi, -k * c * zs, zs)
         r0 = zz - xi * s
-        decay = ca.exp(-k * r0)
-        f_b = -rho * g * area
-        f_fk = rho * g * k * zeta * decay * big_g
-        # Smith factor of the section (contour average F1/b of e^{-k D}, F1 = b e^{k'h} - k'G)
-        # for the orbital velocity; frozen at its deck-edge value once the deck is under water
         h_cap = ca.fmin(h, float(tb.deck[i]) - 2.0 * dh)
         q_c, a_c, b_c, geo_c = f_geo[i](h_cap)
-        f1 = b_c * ca.exp(k * c * h_cap) - k * c * _series(a_c, q_c - h_cap * a_c, geo_c,
-                                                            -k * c * zs, zs)
-        smith = _clamp(f1 / ca.fmax(b_c, b_floor), 0.0, ca.exp(k * c * h_cap))
+
+        def wave_k(kk, area=area, first=first, geo_hi=geo_hi, r0=r0, h_cap=h_cap, q_c=q_c,
+                   a_c=a_c, b_c=b_c, geo_c=geo_c):
+            """(decay e^{-k r0}, G, Smith factor) of the section for wave number kk: the one
+            place of the k-dependent wave terms (the regular wave's k, the sea's bases)."""
+            # Froude-Krylov depth attenuation: G = int int exp(-k cos(th) z) dA (moment series)
+            big_g = _series(area, first, geo_hi, -kk * c * zs, zs)
+            decay = ca.exp(-kk * r0)
+            # Smith factor of the section (contour average F1/b of e^{-k D},
+            # F1 = b e^{k'h} - k'G) for the orbital velocity; frozen at its deck-edge value
+            # once the deck is under water
+            f1 = b_c * ca.exp(kk * c * h_cap) - kk * c * _series(a_c, q_c - h_cap * a_c, geo_c,
+                                                                  -kk * c * zs, zs)
+            smith = _clamp(f1 / ca.fmax(b_c, b_floor), 0.0, ca.exp(kk * c * h_cap))
+            return decay, big_g, smith
+
+        decay, big_g, smith = wave_k(k)
+        f_b = -rho * g * area
+        f_fk = rho * g * k * zeta_reg * decay * big_g
         psi = kc * xe - wph
         v_w = amp * om * decay * smith * (ca.cos(mu) * ca.cos(psi) * s - ca.sin(psi) * c)
+        pos_i, posd_i = pos, posd
+        if sea:   # each basis m: the same terms at k = kappa_m (station_waves.py)
+            for mb in range(n_basis):
+                d_m, g_m, s_m = wave_k(kb[mb])
+                f_fk = f_fk + rho * g * kb[mb] * sea["zeta"][mb] * d_m * g_m
+                v_w = v_w + d_m * s_m * (sea["vx"][mb] * s - sea["vz"][mb] * c)
+            # the sea's inputs move in time: their rates join the directional derivative
+            # (h depends on the elevation through its total only: its rate on basis 0)
+            pos_i = ca.vertcat(pos, sea["zeta"][0], sea["slope"], *sea["vz"], *sea["vx"])
+            posd_i = ca.vertcat(posd, sea["zeta_rate"], sea["slope_rate"], *sea["vz_rate"],
+                                *sea["vx_rate"])
         mp_inf = f_am[i](_clamp(h, ha_lo, ha_hi))
         mprime = mp_inf * kap[i]
         bprime = mp_inf * bet[i] * pi["model.radiation_damping"]
         w_rel = zd * c - xi * thd + speed * s - v_w
-        mdot = ca.jtimes(mprime, pos, posd)
-        vdot = ca.jtimes(v_w, pos, posd)
-        hdot = ca.jtimes(h, pos, posd)
+        mdot = ca.jtimes(mprime, pos_i, posd_i)
+        vdot = ca.jtimes(v_w, pos_i, posd_i)
+        hdot = ca.jtimes(h, pos_i, posd_i)
         f_m = -(mprime * (-zd * thd * s + speed * c * thd - vdot) + w_rel * mdot) \
             - bprime * w_rel
         for key, val in (("qz", f_b + f_fk + c * f_m),
@@ -516,7 +608,17 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     out("load.moment.m", "N.m", "hydrodynamic pitch moment (+ bow up)", load_m)
     out("load.buoyancy.z", "N", "buoyancy to the local surface (+ down)", f_b_tot)
     out("load.froude_krylov.z", "N", "Froude-Krylov dynamic force (+ down)", f_fk_tot)
-    out("wave.elevation.origin", "m", "wave elevation at the origin (+ up)", zeta_at(0.0))
+    def sea_near(x_nom: float, xe_):
+        """The sea's elevation at earth x = xe_ (+ travel) near body x_nom, from the station
+        nearest x_nom by its slope (0 without sea inputs)."""
+        if not n_basis:
+            return 0.0
+        j = int(np.argmin(np.abs(xs - x_nom)))
+        sj = sea_at(j)
+        return sum(sj["zeta"][1:], sj["zeta"][0]) + sj["slope"] * (xe_ - float(xs[j]))
+
+    out("wave.elevation.origin", "m", "wave elevation at the origin (+ up; the sea's part "
+        "from the nearest station by its slope)", zeta_at(0.0) + sea_near(0.0, 0.0))
     out("roll.gm", "m", "instantaneous metacentric height GM(t)", gm_t)
     out("roll.gz", "m", "righting lever GZ(phi) + (GM - GM0) sin(phi)",
         gz + dgm * ca.sin(ph))
@@ -532,7 +634,7 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     db_dh = ca.jacobian(cols["b"][i_ff], zz) * c      # dh/dZ = 1/cos
     pressure = rho * (wdot_ff * cols["b"][i_ff] / 2 + 0.5 * db_dh * hfd * cols["w"][i_ff])
     pressure = ca.if_else(keel > 0, pressure, 0.0)
-    hb = (zz + zeta_at(x_bow * c) - x_bow * s) / c
+    hb = (zz + (zeta_at(x_bow * c) + sea_near(x_bow, x_bow * c)) - x_bow * s) / c
     out("slam.keel_immersion", "m", f"forefoot (x = {xs[i_ff]:.4g} m) keel depth below the "
         "local surface (< 0: emerged)", keel)
     out("slam.relative_velocity", "m/s", "forefoot immersion rate (+ entering)", hfd)
@@ -602,7 +704,12 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
                    "added_mass_step": float(tb.h_am[1] - tb.h_am[0]),
                    "interpolation": "not-a-knot cubic splines as piecewise polynomials "
                                     "(lookup.cubic_spline)", "moment_series": N_MOMENTS},
-        "wave": "one regular deep-water wave (wave.amplitude/.omega/.heading inputs)",
+        "wave": "one regular deep-water wave (wave.amplitude/.omega/.heading inputs, exact "
+                "in CasADi)" + (f" plus an irregular sea through the internal station inputs "
+                                f"wave.station.* ({n_basis} basis wave numbers, "
+                                "station_waves.py)" if n_basis else ""),
+        "station_waves": ({"n_basis": n_basis, "x": xs.tolist(), "first_input": sea_names[0],
+                           "n_inputs": len(sea_names)} if n_basis else None),
         "added_mass": "a33_inf(x, h) (Lewis/close-fit) scaled to a33(x, |w_e|)",
         "radiation_damping": "ordinary strip b33(x, |w_e|) on the relative velocity "
                              "(default on; Chu neglects it)",

@@ -1,0 +1,50 @@
+/* sk_station_waves.h -- the irregular sea at the nonlinear model's stations (C99, no globals).
+ *
+ * The C twin of seakeep_model/motion/nonlinear/station_waves.py, whose module docstring
+ * specifies the quantities, their order and the basis wave numbers: per stage time the
+ * runtime fills the model's internal inputs wave.station.* ONCE (not inside the model per
+ * Newton iteration) from all the sea's components: the basis wave numbers kappa_m (Chebyshev
+ * nodes of the components' k range), sum a^2, sum a^2 |w_e|, then per station i the slope,
+ * the rates of the elevation and of the slope, and per basis m the elevation, the vertical and
+ * horizontal surface velocities and their rates, each component split over the bases by its
+ * Lagrange weights w_m(k_j).  Station quantities are multiplied by `scale` (the start-up
+ * ramp).  Cost per call: one sin/cos per component, then (3 + 5 M) multiply-adds per station
+ * and component (the phasor at a station is a precomputed factor times the component's).
+ */
+#ifndef SK_STATION_WAVES_H
+#define SK_STATION_WAVES_H
+
+#include "sk_model.h"
+
+#define SK_SW_MAX_BASIS 16
+
+typedef struct sk_station_waves sk_station_waves;
+
+/* Make *sw hold the station data of these components (n >= 0), stations x (ns) and nb
+ * basis wave numbers (1..SK_SW_MAX_BASIS): kept as it is when all of it is unchanged (a
+ * copy of the components is compared), rebuilt otherwise.  0 on success, -1 out of memory or
+ * bad sizes (*sw is then freed and NULL). */
+int sk_station_waves_setup(sk_station_waves **sw, int n, const double *amp,
+                           const double *omega, const double *heading_deg,
+                           const double *phase, const double *k, int ns, const double *x,
+                           int nb);
+
+/* The input block (nb + 2 + ns (3 + 5 nb) values, order of station_waves.py) at time t (s),
+ * travelled distance `travel` (m), ship speed (m/s), ramp factor `scale`, into out. */
+void sk_station_waves_eval(sk_station_waves *sw, double t, double travel, double speed,
+                           double scale, double *out);
+
+/* Free *sw and set it to NULL (NULL is fine). */
+void sk_station_waves_free(sk_station_waves **sw);
+
+/* The instance's hook (sk_model.stations_fill): setup from the sea's components, then eval
+ * into v at m->station_offset; on failure the block is set to NaN (the model evaluation then
+ * fails with a message).  *state is the instance's sk_station_waves pointer; model the
+ * sk_model. */
+void sk_station_waves_fill(void **state, const void *model, int n, const double *amp,
+                           const double *omega, const double *heading_deg,
+                           const double *phase, const double *k, double t, double travel,
+                           double speed, double scale, double *v);
+void sk_station_waves_release(void **state);
+
+#endif
