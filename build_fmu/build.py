@@ -32,9 +32,10 @@ from seakeep_model.errors import SeakeepError
 from seakeep_model.strip.database import DOF_NAMES
 
 FMU_SRC = Path(__file__).resolve().parents[1] / "fmu_src"
-CORE_SOURCES = ("sk_instance.c", "sk_integrator.c", "sk_excitation.c", "sk_derivatives.c")
+CORE_SOURCES = ("sk_instance.c", "sk_integrator.c", "sk_excitation.c", "sk_derivatives.c",
+                "sk_events.c")
 CORE_HEADERS = ("sk_model.h", "sk_instance.h", "sk_integrator.h", "sk_excitation.h",
-                "sk_derivatives.h")
+                "sk_derivatives.h", "sk_events.h")
 WAVES = ("sk_waves.c", "sk_waves.h")
 FMI_HEADERS = {2: ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h"),
                3: ("fmi3Functions.h", "fmi3FunctionTypes.h", "fmi3PlatformTypes.h")}

@@ -25,7 +25,7 @@ JACOBIANS = ("ode_jac_x", "ode_jac_u", "ode_jac_p", "out_jac_x", "out_jac_u", "o
 _CAUSALITY = {"parameter": "SK_C_PARAMETER", "input": "SK_C_INPUT", "output": "SK_C_OUTPUT",
               "local": "SK_C_LOCAL"}
 _VARIABILITY = {"continuous": "SK_V_CONTINUOUS", "fixed": "SK_V_FIXED",
-                "tunable": "SK_V_TUNABLE"}
+                "tunable": "SK_V_TUNABLE", "discrete": "SK_V_DISCRETE"}
 _TYPE = {"Real": "SK_T_REAL", "Integer": "SK_T_INTEGER", "Boolean": "SK_T_BOOLEAN"}
 _LOCAL = {"": "SK_L_NONE", "state": "SK_L_STATE", "derivative": "SK_L_DERIVATIVE",
           "internal": "SK_L_INTERNAL"}
@@ -121,6 +121,57 @@ def affine_zero_parameters(model) -> tuple[int, ...] | None:
     return tuple(zero)
 
 
+def event_rows(model) -> tuple[list[str], list, list]:
+    """(flag output names, ungated PeakRules, gated PeakRules) of the model's event counters
+    and peaks (seakeep_model.motion.nonlinear.events), in the order of the rows of
+    skm_events (flags, then the ungated peak quantities) and skm_events_gated."""
+    from seakeep_model.motion.nonlinear.events import applicable_peaks, flag_outputs
+
+    names = [v.name for v in model.outputs]
+    flags = flag_outputs(names)
+    if not flags:
+        return [], [], []
+    peaks = applicable_peaks(names, model.info)
+    return flags, [r for r in peaks if r.gate is None], [r for r in peaks if r.gate is not None]
+
+
+def event_functions(model) -> list:
+    """skm_events(x, u, p) -> [flags | ungated peak quantities] and skm_events_gated (the
+    gated ones; only if there are any), for fmu_src/sk_events.c: the rows of the model's
+    output expression those need, and nothing else (an SX graph keeps only what they depend
+    on: ~100 operations for the nonlinear model's flags, keel immersion, immersion rate and
+    bow motion, against ~2e4 for its ode; the keel pressure needs the accelerations, i.e. the
+    whole ode, hence gated). [] for a model without event flags."""
+    from seakeep_model.motion.nonlinear.events import peak_quantity
+
+    flags, ungated, gated = event_rows(model)
+    if not flags:
+        return []
+    f = model.out
+    sym = ca.SX if f.is_a("SXFunction") else ca.MX
+    x, u, p = (sym.sym(n, f.size1_in(i)) for i, n in enumerate("xup"))
+    y = f(x, u, p)
+    idx = {v.name: k for k, v in enumerate(model.outputs)}
+    opts = {"cse": True} if sym is ca.SX else {}
+    rows_e = [y[idx[n]] for n in flags] + [peak_quantity(r, y[idx[r.source]], model.info)
+                                           for r in ungated]
+    out = [("events", rows_e)]
+    if gated:
+        out.append(("events_gated", [peak_quantity(r, y[idx[r.source]], model.info)
+                                     for r in gated]))
+    funcs = []
+    for name, rows in out:
+        w = ca.Function(PREFIX + name, [x, u, p], [ca.densify(ca.vertcat(*rows))],
+                        ["x", "u", "p"], ["r"], opts)
+        if sym is ca.MX:
+            try:
+                w = w.expand()
+            except RuntimeError:
+                pass
+        funcs.append(w)
+    return funcs
+
+
 def generate_casadi(model, directory: Path) -> None:
     """skm_casadi.c/.h with skm_ode, skm_out and the Jacobians skm_ode_jac_x/u/p,
     skm_out_jac_x/u/p (dense outputs). SX functions are re-built with common-subexpression
@@ -141,6 +192,8 @@ def generate_casadi(model, directory: Path) -> None:
                 w = w.expand()
             except RuntimeError:  # not expandable (e.g. external calls): keep the MX code
                 pass
+        gen.add(w)
+    for w in event_functions(model):
         gen.add(w)
     cwd = Path.cwd()
     try:
@@ -195,6 +248,7 @@ def generate_model_data(model, table: VariableTable, model_name: str, token: str
     for name in _functions(model):
         lines.append(f"static const long long *{name}_sp(long long i) "
                      f"{{ return {PREFIX}{name}_sparsity_out(i); }}")
+    lines.extend(_event_arrays(model, table))
     affine = affine_zero_parameters(model)
     lines.append(_array("AFFINE_ZERO", affine or (), "int"))
     roles = ", ".join(str(table.roles.get(r, -1)) for r in ROLES)
@@ -212,7 +266,8 @@ const sk_model SK_MODEL = {{
     {{{PREFIX}ode, {PREFIX}ode_work, ode_sp}},
     {{{PREFIX}ode_jac_x, {PREFIX}ode_jac_x_work, ode_jac_x_sp}},
     {{{PREFIX}out, {PREFIX}out_work, out_sp}},
-    {-1 if affine is None else len(affine)}, AFFINE_ZERO
+    {-1 if affine is None else len(affine)}, AFFINE_ZERO,
+{_event_initializers(model, table)}
 }};
 """)
     if provides_derivatives(model):
@@ -221,3 +276,47 @@ const sk_model SK_MODEL = {{
         blocks = ", ".join("{0, 0, 0}" for _ in JACOBIANS)
     lines.append(f"const sk_jacobians SK_JACOBIANS = {{\n    {blocks}\n}};\n")
     return "\n".join(lines)
+
+
+def _event_arrays(model, table: VariableTable) -> list[str]:
+    """The C arrays of the event counters and peaks (names EV_*), and the sparsity
+    accessors of skm_events / skm_events_gated."""
+    ev = table.events
+    flags, ungated, gated = event_rows(model)
+    if ev is None or not flags:
+        return []
+    if [f for f, *_ in ev.flags] != flags:
+        raise ValueError("event flags of the variable table and the model differ")
+    rows = {r.name: len(flags) + k for k, r in enumerate(ungated)}
+    rows.update({r.name: k for k, r in enumerate(gated)})
+    peak_offsets = {r.name: off for r, off in ev.peaks}
+    peaks = ungated + gated
+    lines = [_array("EV_COUNT_OFFSET", [c for _, _, c, _ in ev.flags], "int"),
+             _array("EV_PREV_OFFSET", [q for _, _, _, q in ev.flags], "int"),
+             _array("EV_PEAK_OFFSET", [peak_offsets[r.name] for r in peaks], "int"),
+             _array("EV_PEAK_GATE", [flags.index(r.gate) if r.gate else -1 for r in peaks],
+                    "int"),
+             _array("EV_PEAK_ROW", [rows[r.name] for r in peaks], "int")]
+    for name in ("events", "events_gated")[:1 + bool(gated)]:
+        lines.append(f"static const long long *{name}_sp(long long i) "
+                     f"{{ return {PREFIX}{name}_sparsity_out(i); }}")
+    return lines
+
+
+def _event_initializers(model, table: VariableTable) -> str:
+    """The designated initializers of sk_model's event fields (fmu_src/sk_model.h)."""
+    ev = table.events
+    flags, ungated, gated = event_rows(model)
+    if ev is None or not flags:
+        return "    .nev_flags = 0"
+
+    def fn(n: str) -> str:
+        return f"{{{PREFIX}{n}, {PREFIX}{n}_work, {n}_sp}}"
+
+    return (f"    .events = {fn('events')},\n"
+            f"    .events_gated = {fn('events_gated') if gated else '{0, 0, 0}'},\n"
+            f"    .nev_flags = {len(flags)}, .nev_peaks = {len(ungated) + len(gated)},\n"
+            "    .ev_count_offset = EV_COUNT_OFFSET, .ev_prev_offset = EV_PREV_OFFSET,\n"
+            "    .ev_peak_offset = EV_PEAK_OFFSET, .ev_peak_gate = EV_PEAK_GATE,\n"
+            "    .ev_peak_row = EV_PEAK_ROW,\n"
+            f"    .ev_block = {ev.block[0]}, .ev_nblock = {ev.block[1]}")

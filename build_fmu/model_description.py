@@ -56,6 +56,8 @@ def dependencies(model, table: VariableTable) -> dict[int, list[int]]:
     for v in table.variables:
         if v.causality == "output" and v.origin == "runtime":
             deps[v.vr] = sorted(wave_vrs)
+        elif v.causality == "output" and v.origin == "events":
+            deps[v.vr] = []   # discrete: the history of the samples, no direct dependency
     return deps
 
 
@@ -122,7 +124,9 @@ def model_description_fmi2(model, table: VariableTable, model_name: str, identif
               "canSerializeFMUstate": "true",
               "providesDirectionalDerivative": "true" if provides_derivatives(model) else "false",
               "canNotUseMemoryManagementFunctions": "true"}
-    me = ET.SubElement(root, "ModelExchange", dict(common, completedIntegratorStepNotNeeded="true"))
+    # the event counters sample at fmi2CompletedIntegratorStep (fmu_src/sk_events.h)
+    me = ET.SubElement(root, "ModelExchange", dict(
+        common, completedIntegratorStepNotNeeded="false" if table.events else "true"))
     cs = ET.SubElement(root, "CoSimulation", dict(
         common, canHandleVariableCommunicationStepSize="true", canInterpolateInputs="false",
         maxOutputDerivativeOrder="0"))
@@ -196,7 +200,8 @@ def model_description_fmi3(model, table: VariableTable, model_name: str, identif
               "canSerializeFMUState": "true",
               "providesDirectionalDerivatives": derivatives,
               "providesAdjointDerivatives": derivatives}
-    ET.SubElement(root, "ModelExchange", dict(common, needsCompletedIntegratorStep="false"))
+    ET.SubElement(root, "ModelExchange", dict(
+        common, needsCompletedIntegratorStep="true" if table.events else "false"))
     ET.SubElement(root, "CoSimulation", dict(
         common, canHandleVariableCommunicationStepSize="true", hasEventMode="false",
         providesIntermediateUpdate="false", canReturnEarlyAfterIntermediateUpdate="false"))

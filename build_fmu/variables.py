@@ -13,8 +13,13 @@ Value-reference layout (stable for a given model; FMI 2 and FMI 3 use the same n
     50000 + i    their derivatives "der(<state name>)"
     60000 + i    internal inputs filled by the wave runtime (excitation.*, wave.elevation.<p>),
                  causality local
+    70000 + i    event counters and peaks (runtime outputs, variability discrete; only for a
+                 model with event flag outputs event.<name>: the nonlinear one), see
+                 seakeep_model.motion.nonlinear.events (PEAK_RULES) and fmu_src/sk_events.h
 
-Storage offsets: [x | xdot | u | p | y | r], r the runtime-only variables.
+Storage offsets: [x | xdot | u | p | y | r], r the runtime-only variables; the event
+counters, peaks and (hidden, not FMU variables) the flags at the last sample are one
+contiguous block at the end of r.
 """
 
 from __future__ import annotations
@@ -27,6 +32,8 @@ from seakeep_model.errors import SeakeepError
 
 VR_PARAMETER, VR_INPUT, VR_OUTPUT, VR_STATE, VR_DERIVATIVE, VR_INTERNAL = (
     10000, 20000, 30000, 40000, 50000, 60000)
+VR_EVENT = 70000
+EVENTS_MAX = 64  # SK_EVENTS_MAX of fmu_src/sk_events.h: slots of the event block
 MAX_POINTS = 64  # fmu_src/sk_excitation.c
 EXCITATION_NAMES = ("excitation.force.x", "excitation.force.y", "excitation.force.z",
                     "excitation.moment.k", "excitation.moment.m", "excitation.moment.n")
@@ -57,7 +64,7 @@ class FmuVariable:
     offset: int = -1
     vr: int = -1
     derivative_of: int | None = None
-    origin: str = "model"   # model | runtime
+    origin: str = "model"   # model | runtime | events
 
 
 def _runtime_variables(max_step: float) -> list[FmuVariable]:
@@ -112,6 +119,47 @@ def _from_model(v, causality: str, local: str = "") -> FmuVariable:
 
 
 @dataclass
+class EventLayout:
+    """Where the runtime's event counters and peaks live (fmu_src/sk_events.h).
+
+    flags: (flag output name, its row in model.out, offset of its counter, offset of the
+    hidden slot holding the flag at the last sample); peaks: (PeakRule, offset); block:
+    (first offset, number of slots) of the contiguous block holding all of them."""
+
+    flags: list[tuple[str, int, int, int]]
+    peaks: list[tuple[object, int]]
+    block: tuple[int, int]
+
+
+def _event_variables(model, start_vr: int) -> tuple[list[FmuVariable], list, list]:
+    """The counters (Integer) and peaks (Real) of the model's event flag outputs, with
+    value references from start_vr; ([variables], [(flag, row)], [PeakRule])."""
+    from seakeep_model.motion.nonlinear.events import (
+        SAMPLING,
+        applicable_peaks,
+        count_name,
+        flag_outputs,
+    )
+
+    names = [v.name for v in model.outputs]
+    flags = flag_outputs(names)
+    if not flags:
+        return [], [], []
+    peaks = applicable_peaks(names, getattr(model, "info", None))
+    out = []
+    for f in flags:
+        out.append(FmuVariable(count_name(f), "1", f"number of rising edges (0 -> 1) of {f} "
+                               f"since the start of the run, {SAMPLING}", "output", "discrete",
+                               "Integer", 0.0, 0.0, None, origin="events"))
+    for r in peaks:
+        out.append(FmuVariable(r.name, r.unit, f"{r.description}; {SAMPLING}", "output",
+                               "discrete", "Real", 0.0, 0.0, None, origin="events"))
+    for k, v in enumerate(out):
+        v.vr = start_vr + k
+    return out, [(f, names.index(f)) for f in flags], peaks
+
+
+@dataclass
 class VariableTable:
     """All FMU variables (sorted by value reference) and what the generator needs."""
 
@@ -124,6 +172,7 @@ class VariableTable:
     roles: dict[str, int]           # role name -> offset (missing: absent)
     excitation_offsets: list[int]   # 6 offsets or -1
     points: list[tuple[str, int, float, float]]   # (name, offset, x, y)
+    events: EventLayout | None = None   # counters and peaks (None: the model has no flags)
 
     @property
     def nvalues(self) -> int:
@@ -219,10 +268,24 @@ def build_table(model, max_step: float = 0.05) -> VariableTable:
         r.vr = VR_OUTPUT + n_out
         n_out += 1
     base_r = 2 * nx + nu + np_ + ny
-    extra = rt_params + rt_inputs + rt_outputs
+    ev_vars, ev_flags, ev_peaks = _event_variables(model, VR_EVENT)
+    extra = rt_params + rt_inputs + rt_outputs + ev_vars
     for k, r in enumerate(extra):
         r.offset = base_r + k
         add(r)
+    events = None
+    n_hidden = 0
+    if ev_flags:   # counters, peaks, then one hidden slot per flag: its value at the last sample
+        first = base_r + len(extra) - len(ev_vars)
+        n_hidden = len(ev_flags)
+        if len(ev_vars) + n_hidden > EVENTS_MAX:
+            raise SeakeepError(f"{len(ev_flags)} event flags and {len(ev_peaks)} peaks: the FMU "
+                               f"runtime holds at most {EVENTS_MAX} event slots")
+        prev0 = base_r + len(extra)
+        events = EventLayout(
+            flags=[(f, row, first + k, prev0 + k) for k, (f, row) in enumerate(ev_flags)],
+            peaks=[(r, first + len(ev_flags) + k) for k, r in enumerate(ev_peaks)],
+            block=(first, len(ev_vars) + n_hidden))
     variables.sort(key=lambda v: v.vr)
 
     offsets = {v.name: v.offset for v in variables}
@@ -243,7 +306,8 @@ def build_table(model, max_step: float = 0.05) -> VariableTable:
                                "to fill it")
     if len(points) > MAX_POINTS:
         raise SeakeepError(f"{len(points)} named points: the FMU runtime supports {MAX_POINTS}")
-    return VariableTable(variables, nx, nu, np_, ny, len(extra), roles, exc, points)
+    return VariableTable(variables, nx, nu, np_, ny, len(extra) + n_hidden, roles, exc, points,
+                         events)
 
 
 def _derivative_unit(unit: str) -> str:

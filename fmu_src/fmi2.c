@@ -6,6 +6,7 @@
 
 #include "fmi2Functions.h"
 #include "sk_derivatives.h"
+#include "sk_events.h"
 #include "sk_instance.h"
 
 typedef struct {
@@ -353,7 +354,7 @@ fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo *info)
     info->valuesOfContinuousStatesChanged = fmi2False;
     info->nextEventTimeDefined = fmi2False;
     info->nextEventTime = 0.0;
-    return fmi2OK;
+    return (fmi2Status)sk_events_update(W(c)->s);   /* event counters: a sample */
 }
 
 fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c)
@@ -370,7 +371,7 @@ fmi2Status fmi2CompletedIntegratorStep(fmi2Component c, fmi2Boolean noSetFMUStat
     CHECK("fmi2CompletedIntegratorStep", SK_S_CONT);
     if (enterEventMode) *enterEventMode = fmi2False;
     if (terminateSimulation) *terminateSimulation = fmi2False;
-    return fmi2OK;
+    return (fmi2Status)sk_events_update(W(c)->s);   /* event counters: a sample */
 }
 
 fmi2Status fmi2SetTime(fmi2Component c, fmi2Real time)

@@ -8,6 +8,7 @@
 
 #include "fmi3Functions.h"
 #include "sk_derivatives.h"
+#include "sk_events.h"
 #include "sk_instance.h"
 
 typedef struct {
@@ -558,7 +559,7 @@ fmi3Status fmi3UpdateDiscreteStates(fmi3Instance c, fmi3Boolean *discreteStatesN
     if (valuesOfContinuousStatesChanged) *valuesOfContinuousStatesChanged = fmi3False;
     if (nextEventTimeDefined) *nextEventTimeDefined = fmi3False;
     if (nextEventTime) *nextEventTime = 0.0;
-    return fmi3OK;
+    return (fmi3Status)sk_events_update(W(c)->s);   /* event counters: a sample */
 }
 
 /* ---- Model Exchange ------------------------------------------------------------------- */
@@ -580,7 +581,7 @@ fmi3Status fmi3CompletedIntegratorStep(fmi3Instance c, fmi3Boolean noSetFMUState
     CHECK("fmi3CompletedIntegratorStep", SK_S_CONT);
     if (enterEventMode) *enterEventMode = fmi3False;
     if (terminateSimulation) *terminateSimulation = fmi3False;
-    return fmi3OK;
+    return (fmi3Status)sk_events_update(W(c)->s);   /* event counters: a sample */
 }
 
 fmi3Status fmi3SetTime(fmi3Instance c, fmi3Float64 time)

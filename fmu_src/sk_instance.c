@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sk_events.h"
 #ifdef SK_HAVE_WAVES
 #include "sk_waves.h"
 #endif
@@ -147,7 +148,7 @@ sk_instance *sk_new(const sk_model *m, const char *name, int is_cs, sk_log_fn lo
 {
     sk_instance *s = calloc(1, sizeof *s);
     long long na = 0, nr = 0, ni = 0, nw = 0, a, r, i, w;
-    const sk_function *fns[3];
+    const sk_function *fns[5];
     int k;
     size_t nx = (size_t)(m->nx > 0 ? m->nx : 1);
     if (!s) return NULL;
@@ -163,7 +164,9 @@ sk_instance *sk_new(const sk_model *m, const char *name, int is_cs, sk_log_fn lo
     s->jac_buf = calloc(nx * nx, sizeof(double));
     s->xdot_buf = calloc(nx, sizeof(double));
     fns[0] = &m->ode; fns[1] = &m->jac_x; fns[2] = &m->out;
-    for (k = 0; k < 3; k++) {
+    fns[3] = &m->events; fns[4] = &m->events_gated;    /* event counters: {0} when none */
+    for (k = 0; k < 5; k++) {
+        if (!fns[k]->work) continue;
         a = r = i = w = 0;
         fns[k]->work(&a, &r, &i, &w);
         grow(&na, a); grow(&nr, r); grow(&ni, i); grow(&nw, w);
@@ -334,6 +337,21 @@ static int jac_cb(void *ctx, double t, const double *x, double *J)
     return 0;
 }
 
+/* Sample the event counters and peaks (sk_events.h) at time t and the current x, u, p. */
+static int sample_events(sk_instance *s, double t, int first)
+{
+    if (s->m->nev_flags <= 0) return SK_OK;
+    fill(s, t);
+    if (sk_events_sample(s, first))
+        return error(s, "event evaluation failed at t = %g s", t);
+    return SK_OK;
+}
+
+int sk_events_update(sk_instance *s)
+{
+    return sample_events(s, s->time, 0);
+}
+
 /* ---- get / set ------------------------------------------------------------------------ */
 
 int sk_get(sk_instance *s, const char *fn, unsigned int vr, int type, double *value)
@@ -475,6 +493,8 @@ int sk_exit_init(sk_instance *s)
     sk_sdirk_invalidate(&s->sdirk);
     st = update(s);
     if (st != SK_OK) return st;
+    st = sample_events(s, s->time, 1);
+    if (st != SK_OK) return st;
     s->state = s->is_cs ? SK_S_STEP : SK_S_EVENT;
     return SK_OK;
 }
@@ -539,6 +559,7 @@ int sk_do_step(sk_instance *s, double t, double h)
     const sk_model *m = s->m;
     double max_step = role(s, SK_ROLE_MAX_STEP, 0.01), sub, tt, nd;
     double *x0 = s->xdot_buf;   /* scratch: the state at the start, restored on failure */
+    double ev0[SK_EVENTS_MAX];  /* the event counters at the start, restored on failure */
     long n, i;
     int rc;
     if (!isfinite(h) || !(h > 0.0))
@@ -555,6 +576,7 @@ int sk_do_step(sk_instance *s, double t, double h)
     n = nd < 1.0 ? 1 : (long)nd;
     sub = h / (double)n;
     memcpy(x0, s->v + OFF_X(m), (size_t)m->nx * sizeof(double));
+    sk_events_save(s, ev0);
     tt = s->time;
     for (i = 0; i < n; i++) {
         double ti = tt + (double)i * sub, ts[2];
@@ -565,8 +587,19 @@ int sk_do_step(sk_instance *s, double t, double h)
                                  role(s, SK_ROLE_SHIP_SPEED, 0.0));
         }
         rc = sk_sdirk_step(&s->sdirk, rhs_cb, jac_cb, s, ti, sub, s->v + OFF_X(m));
+        if (!rc && m->nev_flags > 0) {   /* an accepted substep: sample the event flags */
+            double te[2];
+            sk_sdirk_stage_times(ti, sub, te);
+            if (sample_events(s, te[1], 0) != SK_OK) {
+                memcpy(s->v + OFF_X(m), x0, (size_t)m->nx * sizeof(double));
+                sk_events_restore(s, ev0);
+                s->dirty = 1;
+                return SK_ERROR;
+            }
+        }
         if (rc) {
             memcpy(s->v + OFF_X(m), x0, (size_t)m->nx * sizeof(double));
+            sk_events_restore(s, ev0);
             s->dirty = 1;
             sk_log(s, SK_DISCARD, "logStatusDiscard",
                    "fmiDoStep: %s at t = %g s (substep %g s); step discarded, state unchanged",

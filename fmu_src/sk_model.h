@@ -16,7 +16,7 @@
 /* causality */
 enum { SK_C_PARAMETER = 0, SK_C_INPUT = 1, SK_C_OUTPUT = 2, SK_C_LOCAL = 3 };
 /* variability */
-enum { SK_V_CONTINUOUS = 0, SK_V_FIXED = 1, SK_V_TUNABLE = 2 };
+enum { SK_V_CONTINUOUS = 0, SK_V_FIXED = 1, SK_V_TUNABLE = 2, SK_V_DISCRETE = 3 };
 /* type */
 enum { SK_T_REAL = 0, SK_T_INTEGER = 1, SK_T_BOOLEAN = 2 };
 /* what a local variable is */
@@ -72,6 +72,19 @@ typedef struct {
      * integrator to accept one Newton iteration with the exact matrix (sk_integrator.h). */
     int naffine_zero;
     const int *affine_zero;
+    /* Event counters and peaks (fmu_src/sk_events.h), nev_flags = 0: none. codegen.py sets
+     * these by designated initializers (.events = ...): append any new field after them and
+     * initialise it by name too. events(x, u, p) gives the nev_flags flags (0/1) then the
+     * ungated peak quantities; events_gated(x, u, p) the gated ones, evaluated only at a
+     * sample where their gate flag is 1. */
+    sk_function events, events_gated;
+    int nev_flags, nev_peaks;
+    const int *ev_count_offset;  /* (nev_flags) slot of event.<name>.count */
+    const int *ev_prev_offset;   /* (nev_flags) slot of the flag at the last sample */
+    const int *ev_peak_offset;   /* (nev_peaks) slot of the peak */
+    const int *ev_peak_gate;     /* (nev_peaks) index of the gating flag, -1: none */
+    const int *ev_peak_row;      /* (nev_peaks) row in events (ungated) or events_gated */
+    int ev_block, ev_nblock;     /* first slot and size of the block holding all of these */
 } sk_model;
 
 extern const sk_model SK_MODEL;  /* defined in the generated model_data.c (const) */

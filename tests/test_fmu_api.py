@@ -23,7 +23,8 @@ from test_fmu_shared import synthetic_fmus
 
 from build_fmu.build import FMU_SRC, fmi_headers_dir
 
-HAND_WRITTEN = ("sk_instance.c", "sk_integrator.c", "sk_excitation.c", "fmi2.c", "fmi3.c")
+HAND_WRITTEN = ("sk_instance.c", "sk_integrator.c", "sk_excitation.c", "sk_events.c", "fmi2.c",
+                "fmi3.c")
 
 
 @pytest.fixture(scope="module")
@@ -247,7 +248,8 @@ def test_c_driver_under_address_and_undefined_sanitizers(built, tmp_path):
               "-fno-sanitize-recover=all", "-DSK_HAVE_WAVES", "-I", str(src),
               str(FMU_SRC / "driver" / "sk_driver.c"),
               *[str(src / f) for f in ("fmi2.c", "sk_instance.c", "sk_integrator.c",
-                                       "sk_excitation.c", "sk_derivatives.c", "sk_waves.c")],
+                                       "sk_excitation.c", "sk_derivatives.c", "sk_events.c",
+                                       "sk_waves.c")],
               str(tmp_path / "model_data.c.o"), str(tmp_path / "skm_casadi.c.o"),
               "-o", str(exe), "-lm"], tmp_path)
     res = subprocess.run([str(exe), "check"], capture_output=True, text=True, timeout=60)
