@@ -37,6 +37,7 @@ CORE_SOURCES = ("sk_instance.c", "sk_integrator.c", "sk_excitation.c", "sk_deriv
 CORE_HEADERS = ("sk_model.h", "sk_instance.h", "sk_integrator.h", "sk_excitation.h",
                 "sk_derivatives.h", "sk_events.h")
 WAVES = ("sk_waves.c", "sk_waves.h")
+STATIONS = ("sk_station_waves.c", "sk_station_waves.h")   # the nonlinear model's station sea
 FMI_HEADERS = {2: ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h"),
                3: ("fmi3Functions.h", "fmi3FunctionTypes.h", "fmi3PlatformTypes.h")}
 PLATFORM = {2: "linux64", 3: "x86_64-linux"}
@@ -221,6 +222,10 @@ def generate_sources(model, build: Path, fmi_version: int, name: str,
             shutil.copy(FMU_SRC / f, build / f)
         sources.append("sk_waves.c")
         defines.append("SK_HAVE_WAVES")
+    if table.stations:
+        for f in STATIONS:
+            shutil.copy(FMU_SRC / f, build / f)
+        sources.append("sk_station_waves.c")
     return table, sources, defines, token
 
 

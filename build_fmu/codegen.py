@@ -227,6 +227,7 @@ def generate_model_data(model, table: VariableTable, model_name: str, token: str
         '#include "sk_model.h"',
         '#include "sk_derivatives.h"',
         '#include "skm_casadi.h"',
+        *(['#include "sk_station_waves.h"'] if table.stations else []),
         "",
     ]
     rows = []
@@ -249,6 +250,8 @@ def generate_model_data(model, table: VariableTable, model_name: str, token: str
         lines.append(f"static const long long *{name}_sp(long long i) "
                      f"{{ return {PREFIX}{name}_sparsity_out(i); }}")
     lines.extend(_event_arrays(model, table))
+    if table.stations:
+        lines.append(_array("STATION_X", station_layout(model, table)[0]))
     affine = affine_zero_parameters(model)
     lines.append(_array("AFFINE_ZERO", affine or (), "int"))
     roles = ", ".join(str(table.roles.get(r, -1)) for r in ROLES)
@@ -267,7 +270,8 @@ const sk_model SK_MODEL = {{
     {{{PREFIX}ode_jac_x, {PREFIX}ode_jac_x_work, ode_jac_x_sp}},
     {{{PREFIX}out, {PREFIX}out_work, out_sp}},
     {-1 if affine is None else len(affine)}, AFFINE_ZERO,
-{_event_initializers(model, table)}
+{_event_initializers(model, table)},
+{_station_initializers(model, table)}
 }};
 """)
     if provides_derivatives(model):
@@ -320,3 +324,29 @@ def _event_initializers(model, table: VariableTable) -> str:
             "    .ev_peak_offset = EV_PEAK_OFFSET, .ev_peak_gate = EV_PEAK_GATE,\n"
             "    .ev_peak_row = EV_PEAK_ROW,\n"
             f"    .ev_block = {ev.block[0]}, .ev_nblock = {ev.block[1]}")
+
+
+def station_layout(model, table: VariableTable) -> tuple[list[float], int]:
+    """(station x, number of basis wave numbers) of the model's hidden wave.station.* block
+    (seakeep_model.motion.nonlinear.station_waves), checked against the table's block."""
+    from seakeep_model.motion.nonlinear.station_waves import n_inputs
+
+    info = model.info or {}
+    spec = info.get("station_waves") or (info.get("nonlinear") or {}).get("station_waves")
+    if not spec or table.stations is None:
+        raise ValueError("the model has no station sea")
+    x, nb = list(spec["x"]), int(spec["n_basis"])
+    if n_inputs(len(x), nb) != table.stations[1]:
+        raise ValueError("station sea: the block size does not match its layout")
+    return x, nb
+
+
+def _station_initializers(model, table: VariableTable) -> str:
+    """The designated initializers of sk_model's station-sea fields (fmu_src/sk_model.h)."""
+    if not table.stations:
+        return "    .station_offset = -1"
+    x, nb = station_layout(model, table)
+    return (f"    .station_offset = {table.stations[0]}, .station_n = {len(x)},\n"
+            f"    .station_nbasis = {nb}, .station_x = STATION_X,\n"
+            "    .stations_fill = sk_station_waves_fill,\n"
+            "    .stations_release = sk_station_waves_release")

@@ -41,10 +41,10 @@ def dependencies(model, table: VariableTable) -> dict[int, list[int]]:
         for r, var in row_vars:
             d: set[int] = set(state_vr[c] for c in sx.get(r, ()))
             for c in su.get(r, ()):
-                uv = u_vars[c]
-                if uv.causality == "input":
+                uv = u_vars.get(c)   # None: a hidden internal input (the station sea)
+                if uv is not None and uv.causality == "input":
                     d.add(uv.vr)
-                elif uv.local == "internal":
+                elif uv is None or uv.local == "internal":
                     d.update(wave_vrs)
             deps[var.vr] = sorted(d)
 

@@ -13,6 +13,8 @@ Value-reference layout (stable for a given model; FMI 2 and FMI 3 use the same n
     50000 + i    their derivatives "der(<state name>)"
     60000 + i    internal inputs filled by the wave runtime (excitation.*, wave.elevation.<p>),
                  causality local
+                 (the nonlinear model's wave.station.* block is filled by
+                 fmu_src/sk_station_waves.c and is not an FMU variable: no value reference)
     70000 + i    event counters and peaks (runtime outputs, variability discrete; only for a
                  model with event flag outputs event.<name>: the nonlinear one), see
                  seakeep_model.motion.nonlinear.events (PEAK_RULES) and fmu_src/sk_events.h
@@ -35,6 +37,7 @@ VR_PARAMETER, VR_INPUT, VR_OUTPUT, VR_STATE, VR_DERIVATIVE, VR_INTERNAL = (
 VR_EVENT = 70000
 EVENTS_MAX = 64  # SK_EVENTS_MAX of fmu_src/sk_events.h: slots of the event block
 MAX_POINTS = 64  # fmu_src/sk_excitation.c
+STATION_PREFIX = "wave.station."   # the nonlinear model's station sea: hidden internal inputs
 EXCITATION_NAMES = ("excitation.force.x", "excitation.force.y", "excitation.force.z",
                     "excitation.moment.k", "excitation.moment.m", "excitation.moment.n")
 BOOLEAN_NAMES = frozenset({"model.nonlinear"})
@@ -173,6 +176,7 @@ class VariableTable:
     excitation_offsets: list[int]   # 6 offsets or -1
     points: list[tuple[str, int, float, float]]   # (name, offset, x, y)
     events: EventLayout | None = None   # counters and peaks (None: the model has no flags)
+    stations: tuple[int, int] | None = None   # (offset, size) of the hidden wave.station.*
 
     @property
     def nvalues(self) -> int:
@@ -238,7 +242,11 @@ def build_table(model, max_step: float = 0.05) -> VariableTable:
     for r in rt_inputs:
         r.vr = VR_INPUT + n_in
         n_in += 1
+    stations = []
     for i, v in enumerate(model.inputs):
+        if v.causality == "internal" and v.name.startswith(STATION_PREFIX):
+            stations.append(2 * nx + i)   # hidden: filled by fmu_src/sk_station_waves.c
+            continue
         if v.causality == "internal":
             var = _from_model(v, "local", "internal")
             var.vr = VR_INTERNAL + n_int
@@ -306,8 +314,10 @@ def build_table(model, max_step: float = 0.05) -> VariableTable:
                                "to fill it")
     if len(points) > MAX_POINTS:
         raise SeakeepError(f"{len(points)} named points: the FMU runtime supports {MAX_POINTS}")
+    if stations and stations != list(range(stations[0], stations[0] + len(stations))):
+        raise SeakeepError("the model's wave.station.* inputs must be one contiguous block")
     return VariableTable(variables, nx, nu, np_, ny, len(extra) + n_hidden, roles, exc, points,
-                         events)
+                         events, (stations[0], len(stations)) if stations else None)
 
 
 def _derivative_unit(unit: str) -> str:

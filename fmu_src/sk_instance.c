@@ -195,6 +195,7 @@ void sk_free(sk_instance *s)
     free((void *)s->arg); free(s->res); free(s->iw); free(s->w);
     sk_sdirk_free(&s->sdirk);
     free_components(&s->sea);
+    if (s->m->stations_release) s->m->stations_release(&s->stations);
     free(s);
 }
 
@@ -253,6 +254,10 @@ static void fill(sk_instance *s, double t)
     if (r != 1.0)
         for (j = 0; j < 6; j++)
             if (s->m->excitation_offset[j] >= 0) s->v[s->m->excitation_offset[j]] *= r;
+    if (s->m->stations_fill)   /* the nonlinear model's sea at its stations, ramped too */
+        s->m->stations_fill(&s->stations, s->m, s->sea.n, s->sea.amp, s->sea.omega,
+                            s->sea.heading_deg, s->sea.phase, s->sea.k, t, travel_at(s, t),
+                            role(s, SK_ROLE_SHIP_SPEED, 0.0), r, s->v);
     s->fill_t = t;
     s->fill_valid = 1;
 }

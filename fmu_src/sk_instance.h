@@ -56,6 +56,7 @@ typedef struct sk_instance {
     double *xdot_buf;
 
     sk_sdirk sdirk;
+    void *stations;          /* the nonlinear model's station-sea data (sk_station_waves.h) */
 } sk_instance;
 
 sk_instance *sk_new(const sk_model *m, const char *name, int is_cs, sk_log_fn log, void *env,

@@ -85,6 +85,18 @@ typedef struct {
     const int *ev_peak_gate;     /* (nev_peaks) index of the gating flag, -1: none */
     const int *ev_peak_row;      /* (nev_peaks) row in events (ungated) or events_gated */
     int ev_block, ev_nblock;     /* first slot and size of the block holding all of these */
+    /* The nonlinear model's sea at its stations (fmu_src/sk_station_waves.h): the internal
+     * inputs wave.station.* are one block of station_nbasis + 2 + station_n (3 + 5 nbasis)
+     * values at station_offset (-1: none; hidden, not FMU variables), filled once per stage
+     * time by stations_fill (NULL: none) from the sea's components; stations_release frees
+     * the instance's *state.  Set by designated initializers (codegen.py). */
+    int station_offset, station_n, station_nbasis;
+    const double *station_x;     /* (station_n) x of the stations, m */
+    void (*stations_fill)(void **state, const void *model, int n, const double *amp,
+                          const double *omega, const double *heading_deg, const double *phase,
+                          const double *k, double t, double travel, double speed,
+                          double scale, double *v);
+    void (*stations_release)(void **state);
 } sk_model;
 
 extern const sk_model SK_MODEL;  /* defined in the generated model_data.c (const) */

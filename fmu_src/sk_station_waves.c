@@ -170,10 +170,50 @@ static void coefficients(sk_station_waves *s, const double *omega, double speed)
     s->coef_valid = 1;
 }
 
+/* the sums of one station: accc[q] = sum_j coef_c[j][q] a cos(phi_ij), accs likewise */
+static void accumulate(int n, int nqc, int nqs, const double *ac, const double *as,
+                       const double *cps, const double *sps, const double *coef_c,
+                       const double *coef_s, double *accc, double *accs)
+{
+    int j, q;
+    for (q = 0; q < nqc; q++) accc[q] = 0.0;
+    for (q = 0; q < nqs; q++) accs[q] = 0.0;
+    for (j = 0; j < n; j++) {
+        double cp = cps[j], sp = sps[j];
+        double cphi = ac[j] * cp + as[j] * sp, sphi = as[j] * cp - ac[j] * sp;
+        const double *cc = coef_c + (size_t)j * (size_t)nqc;
+        const double *cs = coef_s + (size_t)j * (size_t)nqs;
+        for (q = 0; q < nqc; q++) accc[q] += cc[q] * cphi;
+        for (q = 0; q < nqs; q++) accs[q] += cs[q] * sphi;
+    }
+}
+
+/* the same for M = 5 (the default): constant trip counts, so the compiler keeps the sums in
+ * registers and vectorises them (the same operations in the same order: the same values) */
+static void accumulate5(int n, const double *ac, const double *as, const double *cps,
+                        const double *sps, const double *coef_c, const double *coef_s,
+                        double *accc, double *accs)
+{
+    double c[NQC(5)], t[NQS(5)];
+    int j, q;
+    for (q = 0; q < NQC(5); q++) c[q] = 0.0;
+    for (q = 0; q < NQS(5); q++) t[q] = 0.0;
+    for (j = 0; j < n; j++) {
+        double cp = cps[j], sp = sps[j];
+        double cphi = ac[j] * cp + as[j] * sp, sphi = as[j] * cp - ac[j] * sp;
+        const double *cc = coef_c + (size_t)j * NQC(5);
+        const double *cs = coef_s + (size_t)j * NQS(5);
+        for (q = 0; q < NQC(5); q++) c[q] += cc[q] * cphi;
+        for (q = 0; q < NQS(5); q++) t[q] += cs[q] * sphi;
+    }
+    for (q = 0; q < NQC(5); q++) accc[q] = c[q];
+    for (q = 0; q < NQS(5); q++) accs[q] = t[q];
+}
+
 void sk_station_waves_eval(sk_station_waves *s, double t, double travel, double speed,
                            double scale, double *out)
 {
-    int n = s->n, ns = s->ns, nb = s->nb, nqc = NQC(nb), nqs = NQS(nb), i, j, q, m;
+    int n = s->n, ns = s->ns, nb = s->nb, nqc = NQC(nb), nqs = NQS(nb), i, j, m;
     const double *omega = s->key + (size_t)n, *phase = s->key + 3 * (size_t)n;
     const double *amp = s->key;
     size_t nn = (size_t)(n > 0 ? n : 1);
@@ -191,16 +231,8 @@ void sk_station_waves_eval(sk_station_waves *s, double t, double travel, double 
         double accc[1 + 3 * SK_SW_MAX_BASIS], accs[2 + 2 * SK_SW_MAX_BASIS];
         const double *ac = s->ac + (size_t)i * nn, *as = s->as + (size_t)i * nn;
         double *o = out + nb + 2 + (size_t)i * (size_t)(3 + 5 * nb);
-        for (q = 0; q < nqc; q++) accc[q] = 0.0;
-        for (q = 0; q < nqs; q++) accs[q] = 0.0;
-        for (j = 0; j < n; j++) {
-            double cp = s->cps[j], sp = s->sps[j];
-            double cphi = ac[j] * cp + as[j] * sp, sphi = as[j] * cp - ac[j] * sp;
-            const double *cc = s->coef_c + (size_t)j * (size_t)nqc;
-            const double *cs = s->coef_s + (size_t)j * (size_t)nqs;
-            for (q = 0; q < nqc; q++) accc[q] += cc[q] * cphi;
-            for (q = 0; q < nqs; q++) accs[q] += cs[q] * sphi;
-        }
+        if (nb == 5) accumulate5(n, ac, as, s->cps, s->sps, s->coef_c, s->coef_s, accc, accs);
+        else accumulate(n, nqc, nqs, ac, as, s->cps, s->sps, s->coef_c, s->coef_s, accc, accs);
         o[0] = scale * accs[0];       /* slope */
         o[1] = scale * accs[1];       /* zeta_rate */
         o[2] = scale * accc[0];       /* slope_rate */

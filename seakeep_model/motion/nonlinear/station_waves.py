@@ -19,7 +19,8 @@ and component j is split over the bases with its Lagrange weights
 w_m(k_j) = prod_{l != m} (k_j - kappa_l) / (kappa_m - kappa_l) (sum_m w_m = 1): any function
 f(k) is then replaced by its degree M-1 interpolant, sum_m w_m(k_j) f(kappa_m). For
 f = e^{-k D} on k D in [0, 3] the error is below max|f^(M)| (Delta/2)^M / (2^(M-1) M!) =
-0.40 % at M = 5 (measured: 0.24 %; 0.03 % at k D <= 2; tests/test_nonlinear_irregular.py). With
+0.40 % at M = 5 (measured: 0.12 %; 0.024 % at k D <= 2, bound 0.052 %; M = 4: 0.88 %,
+M = 6: 0.015 %; tests/test_nonlinear_irregular.py). With
 k_max - k_min <= 1e-9 k_max (one component, or one frequency) all bases are that k and the
 weights (1, 0, ..., 0).
 
