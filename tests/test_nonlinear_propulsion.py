@@ -27,10 +27,12 @@ G = 9.81
 
 @pytest.fixture(scope="module")
 def wigley():
+    """The model without the irregular-sea station inputs (wave_basis = 0: thrust and drag do
+    not read them, and the build is 3x faster), and the same without propulsion."""
     hull = load_hull("wigley")
-    nl = build_nonlinear(hull, NonlinearOptions(sections_method="lewis"))
+    nl = build_nonlinear(hull, NonlinearOptions(sections_method="lewis", wave_basis=0))
     bare = build_nonlinear(hull, NonlinearOptions(sections_method="lewis", tables=nl.tables,
-                                                  propulsion=False))
+                                                  wave_basis=0, propulsion=False))
     return hull, nl, bare
 
 
