@@ -16,7 +16,7 @@ import shutil
 
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description
+from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Slave
 
 from build_fmu import build_fmu
@@ -55,7 +55,7 @@ def fmu(tmp_path_factory):
     path = build_fmu(model, tmp_path_factory.mktemp("events") / "nl.fmu", 2, osp_beside=False)
     md = read_model_description(str(path))
     unzipped = extract(str(path))
-    yield model, md, unzipped
+    yield model, md, unzipped, str(path)
     shutil.rmtree(unzipped, ignore_errors=True)
 
 
@@ -64,7 +64,7 @@ class Run:
     peak sources after every communication step."""
 
     def __init__(self, fmu, amplitude, max_step=0.05, heave0=0.0):
-        model, md, unzipped = fmu
+        model, md, unzipped, _ = fmu
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
         self.f = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
                            modelIdentifier=md.coSimulation.modelIdentifier, instanceName="ev")
@@ -114,7 +114,7 @@ def test_model_description_declares_counters_and_peaks(fmu):
     sampling point there); a model without flags (the linear one) gets none of them."""
     from test_fmu_shared import synthetic_model
 
-    _, md, _ = fmu
+    _, md, _, _ = fmu
     by_name = {v.name: v for v in md.modelVariables}
     for name in COUNTS:
         v = by_name[name]
@@ -139,7 +139,7 @@ def test_counts_and_peaks_equal_python_on_the_same_samples(fmu):
     FMU's own flags and sources gives the FMU's counts and peaks exactly (same doubles, same
     comparisons). At 2.5 m the bow emerges and slams once per encounter (T_e = 5.7 s) and
     takes green water; a slam is a re-entry faster than Ochi's 0.093 sqrt(g L)."""
-    model, _, _ = fmu
+    model = fmu[0]
     for amplitude in (2.0, 2.5):
         r = Run(fmu, amplitude).steps(800)   # 40 s
         fm, py = r.events(), r.python_events(model)
@@ -149,6 +149,21 @@ def test_counts_and_peaks_equal_python_on_the_same_samples(fmu):
     assert fm["event.green_water.count"] >= 1
     assert fm["event.slamming.peak_velocity"] > 0.093 * math.sqrt(G * 100.0)
     assert fm["event.slamming.peak_pressure"] > 0.0
+
+
+def test_model_exchange_counts_at_completed_integrator_steps(fmu):
+    """Model Exchange (FMPy, explicit Euler at 0.01 s, outputs recorded after every step):
+    the FMU samples at fmi2CompletedIntegratorStep, which comes right before each recorded
+    row, so its counts and peaks equal sampled_events on the recorded flags and sources."""
+    model, _, _, path = fmu
+    res = simulate_fmu(path, fmi_type="ModelExchange", solver="Euler", step_size=0.01,
+                       output_interval=0.01, stop_time=30.0,
+                       start_values={"wave.amplitude": 2.5, "wave.omega": OMEGA,
+                                     "wave.heading": 180.0, "ship.speed": SPEED},
+                       output=FLAGS + SOURCES + COUNTS + PEAKS)
+    fm = {n: float(res[n][-1]) for n in COUNTS + PEAKS}
+    assert fm == sampled_events({n: res[n] for n in FLAGS + SOURCES}, model.info)
+    assert fm["event.bow_emergence.count"] >= 3 and fm["event.green_water.count"] >= 1
 
 
 def test_no_events_in_calm_water_and_small_waves_more_with_amplitude(fmu):
@@ -164,7 +179,7 @@ def test_no_events_in_calm_water_and_small_waves_more_with_amplitude(fmu):
         assert all(v == 0.0 for v in ev.values()), ev
     rough = {}
     for a in (2.0, 2.5):
-        r = Run(fmu, a, max_step=0.01).steps(800)
+        r = Run(fmu, a, max_step=0.01).steps(600)   # 30 s
         rough[a] = r.events()
         r.close()
     lo, hi = rough[2.0], rough[2.5]

@@ -10,6 +10,14 @@ Definitions (outputs of model.py):
 * green water: bow.relative_motion crosses the bow freeboard upwards.
 Peaks: the largest re-entry velocity, flat-plate keel pressure, green-water height above the
 deck and emergence height (most negative keel immersion).
+
+The FMU's own counters and peaks (fmu_src/sk_events.c) follow a simpler rule on the samples it
+takes (the 0/1 flag outputs, not the crossings): `PEAK_RULES` defines the peak outputs
+(build_fmu makes the FMU variables from them), `sampled_events` is the FMU's rule in numpy
+(the same numbers on the same samples), `flag_outputs` / `count_name` the counters'
+names event.<flag>.count. The FMU's slamming peaks are gated by event.slamming (the keel
+pressure needs the accelerations, i.e. a whole model evaluation, so the FMU evaluates it only
+at slamming samples).
 """
 
 from __future__ import annotations

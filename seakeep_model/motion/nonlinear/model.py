@@ -116,7 +116,13 @@ event.bow_emergence = 1 while the forefoot keel is out of the water, event.slamm
 the keel is within model.slamming.band of re-entry (0 <= keel immersion < band) entering
 faster than model.slamming.threshold (default Ochi's 0.093 sqrt(g L): 12 ft/s at 520 ft),
 event.green_water = 1 while the relative bow motion h_bow exceeds the bow freeboard.
-The runtime (or `events.count_events`) counts rising edges and peaks. Per station i,
+The FMU runtime counts and keeps peaks at every accepted integrator substep (fmu_src/sk_events.c;
+Integer outputs event.<flag>.count, rising edges 0 -> 1 since the start of the run; Real
+outputs event.bow_emergence.peak = max(-slam.keel_immersion) m, event.slamming.peak_velocity
+and .peak_pressure = max slam.relative_velocity (m/s) and slam.pressure (Pa) at slamming
+samples, event.green_water.peak = max(bow.relative_motion - freeboard) m, all >= 0, reset by
+fmiReset; the rules: `events.PEAK_RULES`, `events.sampled_events` the same in numpy);
+`events.count_events` counts crossings between samples of a simulation. Per station i,
 section.sNN.load (NN = 00, 01, ...) is the hydrodynamic loading per unit length along body z
 (N/m, + down: buoyancy + Froude-Krylov + apparent mass, its convective U d/dx(m'w) part by
 finite differences over the stations, + damping; Chu's (36a-c)); `analysis.hull_girder_loads`
