@@ -151,28 +151,37 @@ def test_station_values_c_equals_python_under_sanitizers(tmp_path):
 
 
 def test_one_component_sea_equals_the_regular_wave_input(combined):
-    """A sea of one component (amplitude, frequency, phase 0, head seas) through the station
-    inputs moves the ship as the regular-wave inputs of the same wave (exact in CasADi): they
-    differ only by the sea's first-order treatment of the section's horizontal displacement
-    X_i - x_i under pitch (slope in the immersion only), O(k (X_i - x_i)) ~ k^2 a x_i theta
-    relative: within 1 % of the heave and pitch amplitudes at a = 1.5 m, lambda = 126 m, 5 m/s."""
-    a, w = 1.5, 0.7
+    """A sea of one component (amplitude, frequency, phase 0, head seas, 5 m/s) through the
+    station inputs moves the ship as the regular-wave inputs of the same wave (exact in
+    CasADi). They differ only by the sea's first-order treatment of the section's horizontal
+    displacement X_i - x_i under pitch (the slope in the immersion only), a relative error
+    O(k (X_i - x_i)) with X_i - x_i ~ x_i theta^2 / 2 + h theta: second order in the amplitude.
+    Measured 7.8e-4 (heave) and 3.9e-4 (pitch) of the amplitude at a = 1.5 m (lambda = 126 m),
+    3.5e-6 at a = 0.1 m (the ratio 225 = (1.5 / 0.1)^2); asserted: < 2e-3 at 1.5 m and at
+    least 50 times smaller at a 10 times smaller wave (second order, with margin)."""
+    w = 0.7
     par = {"model.nonlinear": 1.0}
-    ds_s = simulate(combined, 30.0, 0.05, waves=regular_wave(a, w, 180.0), speed=5.0,
-                    params=par)
-    ds_r = simulate(combined, 30.0, 0.05, speed=5.0, params=par,
-                    inputs={"wave.amplitude": a, "wave.omega": w, "wave.heading": 180.0})
+    err = {}
+    for a in (1.5, 0.15):
+        ds_s = simulate(combined, 30.0, 0.05, waves=regular_wave(a, w, 180.0), speed=5.0,
+                        params=par)
+        ds_r = simulate(combined, 30.0, 0.05, speed=5.0, params=par,
+                        inputs={"wave.amplitude": a, "wave.omega": w, "wave.heading": 180.0})
+        for name in ("motion.heave", "motion.pitch"):
+            s, r = ds_s[name].values, ds_r[name].values
+            assert np.max(np.abs(r)) > 0.3 * (a if name == "motion.heave" else w**2 / 9.81 * a)
+            err[a, name] = np.max(np.abs(s - r)) / np.max(np.abs(r))
     for name in ("motion.heave", "motion.pitch"):
-        s, r = ds_s[name].values, ds_r[name].values
-        assert np.max(np.abs(r)) > 0.1 * (a if name == "motion.heave" else w**2 / 9.81 * a)
-        assert np.max(np.abs(s - r)) < 0.01 * np.max(np.abs(r))
+        assert err[1.5, name] < 2e-3
+        assert err[0.15, name] < err[1.5, name] / 50.0
 
 
 def test_fmu_nonlinear_equals_python_in_the_sea(combined, fmu):
     """The FMU (model.nonlinear = 1, sea.* parameters: JONSWAP Hs 3 m, Tp 9 s, 50 components)
     responds to the sea (it did not before the station inputs) and gives the Python
     simulator's motions (the same model, the same components, ramp and SDIRK2 steps) to 1e-9
-    of their amplitude: the C and numpy station values differ by round-off only."""
+    of their amplitude (measured 1e-14 m over 20 s): the C and numpy station values differ by
+    round-off only, which the stable dynamics do not amplify."""
     r = _fmu_run(fmu, 3.0, 9.0, True, 30.0)
     ds = simulate(combined, 30.0, 0.05, waves=_sea(3.0, 9.0), params={"model.nonlinear": 1.0},
                   ramp_time=20.0)
@@ -189,27 +198,30 @@ def _significant(x):
 
 
 def test_small_sea_nonlinear_equals_linear(fmu):
-    """In a small head sea (Hs 0.5 m, Tp 9 s: steepness H/lambda = 0.4 %) the nonlinear model
-    equals the linear Cummins model in the same sea (the same FMU, model.nonlinear 1 vs 0):
-    significant heave and pitch within 12 % and time series correlated > 0.95 over 500 s.
-    Not closer because the models differ at any amplitude in how they treat the frequency
-    dependence: the nonlinear one takes the added mass and damping at one representative
-    frequency (the energy-mean encounter frequency), the linear one the whole fitted
-    radiation memory and the strip theory's diffraction."""
+    """In a small head sea (JONSWAP Hs 0.5 m, Tp 9 s, 50 components: H/lambda = 0.4 %) the
+    nonlinear model equals the linear Cummins model in the same sea (the same FMU,
+    model.nonlinear 1 vs 0, zero speed, 500 s after the 20 s ramp): significant heave and
+    pitch within 1 % (measured 0.16 % and 0.13 %) and the time series correlated > 0.999
+    (measured 0.9998, 0.9995). The residual is the same at Hs 0.1 m (0.14 %, 0.10 %): not an
+    amplitude effect but the models' treatment of the frequency dependence (the nonlinear one
+    takes the added mass and damping at one representative frequency, the energy-mean
+    encounter frequency; the linear one the fitted radiation memory). At Hs 4 m the
+    difference has grown to 0.9 % and 1.6 % (nonlinear lower)."""
     stop = 520.0
     nl = _fmu_run(fmu, 0.5, 9.0, True, stop)
     li = _fmu_run(fmu, 0.5, 9.0, False, stop)
     sel = nl["time"] >= 20.0
     for name in ("motion.heave", "motion.pitch"):
         a, b = nl[name][sel], li[name][sel]
-        assert _significant(a) == pytest.approx(_significant(b), rel=0.12)
-        assert np.corrcoef(a, b)[0, 1] > 0.95
+        assert _significant(a) == pytest.approx(_significant(b), rel=0.01)
+        assert np.corrcoef(a, b)[0, 1] > 0.999
 
 
 def test_steep_sea_bow_emergence(fmu):
     """Bow emergence where it should be: in a steep head sea (Hs 8 m, Tp 8 s, lambda_p = 100 m
-    = L, at 7.7 m/s) the forefoot keel leaves the water, in a moderate one (Hs 2 m) it never
-    does."""
+    = L, at 7.7 m/s) the forefoot keel leaves the water (measured: 6.7 % of the time, keel up
+    to 5.6 m out; at Hs 4 m 2.3 %), in a moderate one (Hs 2 m) it never does (keel at least
+    1.0 m under)."""
     out = ("event.bow_emergence", "slam.keel_immersion")
     steep = _fmu_run(fmu, 8.0, 8.0, True, 200.0, out, **{"ship.speed": 7.7})
     mild = _fmu_run(fmu, 2.0, 8.0, True, 200.0, out, **{"ship.speed": 7.7})

@@ -28,8 +28,9 @@ d zeta/dX (the section's surface point X_i moves by X_i - x_i = x_i (cos theta -
 wave numbers kappa_m (Chebyshev nodes of the components' k range, Lagrange weights in k), the
 elevation and the vertical and horizontal surface velocities with their rates. The regular
 wave stays exact in CasADi (its k, its own X_i: the regular-wave results are those without
-the sea inputs, to the rounding of w_r = a^2 |w_e| / a^2); the sea adds, per basis m, the same k-dependent terms (`wave_k`:
-e^{-k r0}, G, the Smith factor, one function used for the wave's k and each kappa_m):
+the sea inputs, to the rounding of w_r = a^2 |w_e| / a^2); the sea adds, per basis m, the
+same k-dependent terms (`wave_k`: e^{-k r0}, G, the Smith factor, one function used for the
+wave's k and each kappa_m):
 Froude-Krylov rho g kappa_m zeta_m e^{-kappa_m r0} G(kappa_m) and orbital velocity
 e^{-kappa_m r0} smith(kappa_m) (vx_m sin(theta) - vz_m cos(theta)); the inputs' rates enter
 the directional time derivatives (m', v_w, h). Approximations of the sea part: the basis
@@ -133,9 +134,10 @@ The wave orbital velocity in w uses the Smith factor of the section frozen at it
 value once the deck is under water.
 
 Limitations: deep water; long-crested or short-crested seas felt along the centreline only
-(no variation across the beam, no sway/yaw/roll excitation); no surge, sway, yaw; roll is not wave-excited (parametric only); the wave
-kinematics above the calm level are extrapolated (e^{-kD}, D < 0 in a crest; no stretching);
-input rates (a changing wave.omega) are not differentiated.
+(no variation across the beam, no sway/yaw/roll excitation); no surge, sway, yaw; roll is
+not wave-excited (parametric only); the wave kinematics above the calm level are
+extrapolated (e^{-kD}, D < 0 in a crest; no stretching); input rates (a changing wave.omega)
+are not differentiated.
 
 Tables are not-a-knot cubic interpolating splines (the splines casadi's "bspline" interpolant
 builds, same values) evaluated as piecewise polynomials (lookup.py): the per-cell coefficients
@@ -361,8 +363,8 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     ]
     # the irregular sea at the stations (internal, filled by the runtime: station_waves.py)
     n_basis = int(opt.wave_basis)
-    if n_basis < 0:
-        raise SeakeepError(f"nonlinear model: wave_basis = {n_basis} must be >= 0")
+    if not 0 <= n_basis <= 16:   # 16: SK_SW_MAX_BASIS of fmu_src/sk_station_waves.h
+        raise SeakeepError(f"nonlinear model: wave_basis = {n_basis} must be in 0..16")
     sea_names = input_names(n_st, n_basis) if n_basis else []
     sea_units = {"kappa": "rad/m", "energy": "m2", "energy_omega": "m2.rad/s", "slope": "1",
                  "zeta_rate": "m/s", "slope_rate": "1/s", "zeta": "m", "vz": "m/s",
