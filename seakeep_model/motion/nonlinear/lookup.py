@@ -24,6 +24,11 @@ is c rounded to 2^-52 of the column's largest magnitude). floor's derivative is 
 0, which CasADi's SX simplification multiplies into the NaN to give a structural zero: no
 derivative call is generated at all, and floor(m) = m exactly.
 
+Cost in the generated C (-O2, callgrind): ~1 250 instructions for a 56-coefficient row (a
+section's Q and 13 moments), nearly all in casadi_interpn's generic per-output loop (~20 per
+output) and the 56 floor calls; the polynomial itself is ~6 flops per output. The nonlinear
+wigley ODE (21 stations, 69 lookups) went from ~613k to ~138k instructions per evaluation.
+
 The argument is clamped to the grid: beyond it the outputs are held at the end values (zero
 derivative), which callers extend (e.g. the linear continuation of the volume function).
 Values at the knots and the polynomial's continuity across them are exact to round-off
