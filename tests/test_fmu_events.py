@@ -229,3 +229,41 @@ def test_reset_zeroes_the_counters_and_a_rerun_repeats_them(fmu):
     again = r.steps(400).events()
     r.close()
     assert again == first
+
+
+def test_events_function_is_the_models_own_outputs(fmu):
+    """The small generated functions (build_fmu.codegen.event_functions) give exactly the
+    model's flag outputs and the peak quantities of its outputs, at states with the keel wet,
+    emerged and re-entering; also with the bow freeboard in info['nonlinear'], where the
+    combined (switched) model keeps it."""
+    import dataclasses
+
+    from build_fmu.codegen import event_functions, event_rows
+    from seakeep_model.motion.nonlinear.events import peak_quantity
+
+    nl = fmu[0]
+    as_combined = dataclasses.replace(nl, info={"nonlinear": dict(nl.info)})
+    rng = np.random.default_rng(5)
+    for model in (nl, as_combined):
+        flags, ungated, gated = event_rows(model)
+        assert flags == FLAGS and len(ungated) + len(gated) == len(PEAK_RULES)
+        ev, ev_gated = event_functions(model)
+        names = [v.name for v in model.outputs]
+        u = model.defaults("inputs")
+        for k, v in {"wave.amplitude": 2.5, "wave.omega": OMEGA, "ship.speed": SPEED}.items():
+            u[model.index("inputs", k)] = v
+        p = model.defaults("parameters")
+        seen = set()
+        for _ in range(300):
+            x = np.zeros(model.nx)
+            x[:6] = rng.normal(0.0, [1.0, 0.05, 0.05, 2.0, 0.1, 0.1])   # m, rad, m/s, rad/s
+            x[6] = rng.uniform(0.0, 2 * math.pi)                         # wave phase
+            y = np.asarray(model.out(x, u, p)).ravel()
+            e = np.asarray(ev(x, u, p)).ravel()
+            g = np.asarray(ev_gated(x, u, p)).ravel()
+            want = [y[names.index(f)] for f in flags]
+            want += [peak_quantity(r, y[names.index(r.source)], model.info) for r in ungated]
+            assert list(e) == want
+            assert list(g) == [y[names.index(r.source)] for r in gated]
+            seen.update(f for f, on in zip(flags, e[:3], strict=True) if on)
+        assert seen == set(FLAGS)   # every flag was 1 somewhere: the comparison meant something
