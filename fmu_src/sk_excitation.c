@@ -23,6 +23,9 @@
 #include "sk_excitation.h"
 
 #include <math.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>   /* two lanes of the same IEEE operations: results as the scalar code */
+#endif
 
 double sk_wave_number(double omega, double g, double depth)
 {
@@ -159,6 +162,81 @@ static void sincos_fast(double x, double *s, double *c)
 
 void sk_sincos(double x, double *s, double *c) { sincos_fast(x, s, c); }
 
+#if defined(__SSE2__)
+/* a constant in both lanes, in memory (an operand of the instruction, no broadcast) */
+typedef union { double d[2]; __m128d v; } sk_pair;
+#define SK_PAIR(name, x) static const sk_pair name = {{x, x}}
+
+/* sincos_fast of two arguments in the lanes of an SSE2 register: the same operations in the
+ * same order (no FMA: SSE2 has none), the quadrant by exact selections and sign flips, so
+ * each lane is bit for bit sincos_fast of its argument (checked by tests/test_waves_c.py). */
+static void sincos_fast2(__m128d x, __m128d *s, __m128d *c)
+{
+    SK_PAIR(TWO_OVER_PI, 0.63661977236758134308);
+    SK_PAIR(P1, 1.57079632673412561417e+00);
+    SK_PAIR(P1T, 6.07710050650619224932e-11);
+    SK_PAIR(S1, -1.66666666666666324348e-01); SK_PAIR(S2, 8.33333333332248946124e-03);
+    SK_PAIR(S3, -1.98412698298579493134e-04); SK_PAIR(S4, 2.75573137070700676789e-06);
+    SK_PAIR(S5, -2.50507602534068634195e-08); SK_PAIR(S6, 1.58969099521155010221e-10);
+    SK_PAIR(C1, 4.16666666666666019037e-02); SK_PAIR(C2, -1.38888888888741095749e-03);
+    SK_PAIR(C3, 2.48015872894767294178e-05); SK_PAIR(C4, -2.75573143513906633035e-07);
+    SK_PAIR(C5, 2.08757232129817482790e-09); SK_PAIR(C6, -1.13596475577881948265e-11);
+    SK_PAIR(HALF, 0.5);
+    SK_PAIR(ONE, 1.0);
+    SK_PAIR(SIGN, -0.0);
+    __m128d y, fn, r, z, sr, cr, swap, ss, cc;
+    __m128i ni, q1, q2, q3;
+    y = _mm_mul_pd(x, TWO_OVER_PI.v);
+    /* nearest integer, ties away from 0: y + copysign(0.5, y) truncated (|n| < 2^31) */
+    ni = _mm_cvttpd_epi32(_mm_add_pd(y, _mm_or_pd(HALF.v, _mm_and_pd(y, SIGN.v))));
+    fn = _mm_cvtepi32_pd(ni);
+    r = _mm_sub_pd(_mm_sub_pd(x, _mm_mul_pd(fn, P1.v)), _mm_mul_pd(fn, P1T.v));
+    z = _mm_mul_pd(r, r);
+    sr = _mm_add_pd(S5.v, _mm_mul_pd(z, S6.v));
+    sr = _mm_add_pd(S4.v, _mm_mul_pd(z, sr));
+    sr = _mm_add_pd(S3.v, _mm_mul_pd(z, sr));
+    sr = _mm_add_pd(S2.v, _mm_mul_pd(z, sr));
+    sr = _mm_add_pd(S1.v, _mm_mul_pd(z, sr));
+    sr = _mm_add_pd(r, _mm_mul_pd(_mm_mul_pd(r, z), sr));
+    cr = _mm_add_pd(C5.v, _mm_mul_pd(z, C6.v));
+    cr = _mm_add_pd(C4.v, _mm_mul_pd(z, cr));
+    cr = _mm_add_pd(C3.v, _mm_mul_pd(z, cr));
+    cr = _mm_add_pd(C2.v, _mm_mul_pd(z, cr));
+    cr = _mm_add_pd(C1.v, _mm_mul_pd(z, cr));
+    cr = _mm_add_pd(_mm_sub_pd(ONE.v, _mm_mul_pd(HALF.v, z)), _mm_mul_pd(_mm_mul_pd(z, z), cr));
+    /* q = n & 3: odd q swaps sin and cos; q & 2 negates sin; (q + 1) & 2 negates cos */
+    q1 = _mm_cmpeq_epi32(_mm_and_si128(ni, _mm_set1_epi32(1)), _mm_set1_epi32(1));
+    swap = _mm_castsi128_pd(_mm_unpacklo_epi32(q1, q1));       /* 64-bit lane masks */
+    q2 = _mm_slli_epi32(_mm_and_si128(ni, _mm_set1_epi32(2)), 30);          /* bit 31 */
+    q3 = _mm_slli_epi32(_mm_and_si128(_mm_add_epi32(ni, _mm_set1_epi32(1)),
+                                      _mm_set1_epi32(2)), 30);
+    ss = _mm_or_pd(_mm_and_pd(swap, cr), _mm_andnot_pd(swap, sr));
+    cc = _mm_or_pd(_mm_and_pd(swap, sr), _mm_andnot_pd(swap, cr));
+    *s = _mm_xor_pd(ss, _mm_castsi128_pd(_mm_unpacklo_epi32(_mm_setzero_si128(), q2)));
+    *c = _mm_xor_pd(cc, _mm_castsi128_pd(_mm_unpacklo_epi32(_mm_setzero_si128(), q3)));
+}
+#endif
+
+void sk_sincos_n(int n, const double *x, double *s, double *c)
+{
+    int j = 0;
+#if defined(__SSE2__)
+    for (; j + 1 < n; j += 2) {
+        __m128d vx = _mm_loadu_pd(x + j), ax = _mm_andnot_pd(_mm_set1_pd(-0.0), vx);
+        if (_mm_movemask_pd(_mm_cmplt_pd(ax, _mm_set1_pd(8.0e5))) == 3) {   /* both (not NaN) */
+            __m128d vs, vc;
+            sincos_fast2(vx, &vs, &vc);
+            _mm_storeu_pd(s + j, vs);
+            _mm_storeu_pd(c + j, vc);
+        } else {
+            sincos_fast(x[j], s + j, c + j);
+            sincos_fast(x[j + 1], s + j + 1, c + j + 1);
+        }
+    }
+#endif
+    for (; j < n; j++) sincos_fast(x[j], s + j, c + j);
+}
+
 /* add one component's excitation and elevations into the accumulators: amplitude a, phase
  * psi = w t - kc travel - eps (kc = k cos mu), axre/axim = a X (6), apc/aps (npoints) = a cos,
  * a sin of the point's phase k (x cos mu + y sin mu); the elevation at a point is
@@ -198,6 +276,40 @@ void sk_sea_announce_step(sk_sea *sea, double t1, double x1, double t2, double x
     sea->an_valid = 1;
 }
 
+/* psi[j] = w[j] t - kc[j] x - eps[j] */
+static void phases(int n, const double *w, const double *kc, const double *eps, double t,
+                   double x, double *psi)
+{
+    int j = 0;
+#if defined(__SSE2__)
+    __m128d vt = _mm_set1_pd(t), vx = _mm_set1_pd(x);
+    for (; j + 1 < n; j += 2)
+        _mm_storeu_pd(psi + j, _mm_sub_pd(_mm_sub_pd(_mm_mul_pd(_mm_loadu_pd(w + j), vt),
+                                                     _mm_mul_pd(_mm_loadu_pd(kc + j), vx)),
+                                          _mm_loadu_pd(eps + j)));
+#endif
+    for (; j < n; j++) psi[j] = w[j] * t - kc[j] * x - eps[j];
+}
+
+/* cw + i sw = (c + i s) e^{-i d}, d the angle of (rc, rs): cos(psi - d), sin(psi - d) */
+static void rotate_back(int n, const double *c, const double *s, const double *rc,
+                        const double *rs, double *cw, double *sw)
+{
+    int j = 0;
+#if defined(__SSE2__)
+    for (; j + 1 < n; j += 2) {
+        __m128d c2 = _mm_loadu_pd(c + j), s2 = _mm_loadu_pd(s + j);
+        __m128d r = _mm_loadu_pd(rc + j), q = _mm_loadu_pd(rs + j);
+        _mm_storeu_pd(cw + j, _mm_add_pd(_mm_mul_pd(c2, r), _mm_mul_pd(s2, q)));
+        _mm_storeu_pd(sw + j, _mm_sub_pd(_mm_mul_pd(s2, r), _mm_mul_pd(c2, q)));
+    }
+#endif
+    for (; j < n; j++) {
+        cw[j] = c[j] * rc[j] + s[j] * rs[j];
+        sw[j] = s[j] * rc[j] - c[j] * rs[j];
+    }
+}
+
 /* cos, sin of psi_j = w_j t - kc_j travel - eps_j for every component: kept from an earlier
  * fill at this (t, travel), or by rotation from those of the announced t2, or directly */
 static void phasors(sk_sea *sea, double t, double travel, const double **cv, const double **sv)
@@ -217,14 +329,9 @@ static void phasors(sk_sea *sea, double t, double travel, const double **cv, con
             sea->rot_speed = sea->an_speed;
             sea->rot_valid = 1;
         }
-        for (j = 0; j < n; j++) {
-            double c2, s2;
-            sincos_fast(sea->omega[j] * t2 - sea->kc[j] * x2 - sea->phase[j], &s2, &c2);
-            sea->cq[j] = c2;
-            sea->sq[j] = s2;
-            sea->cw[j] = c2 * sea->rc[j] + s2 * sea->rs[j];   /* cos(psi2 - d) */
-            sea->sw[j] = s2 * sea->rc[j] - c2 * sea->rs[j];   /* sin(psi2 - d) */
-        }
+        phases(n, sea->omega, sea->kc, sea->phase, t2, x2, sea->cw);   /* cw: scratch */
+        sk_sincos_n(n, sea->cw, sea->sq, sea->cq);
+        rotate_back(n, sea->cq, sea->sq, sea->rc, sea->rs, sea->cw, sea->sw);
         sea->ph_t = t2;
         sea->ph_x = x2;
         sea->ph_valid = 1;
@@ -232,10 +339,83 @@ static void phasors(sk_sea *sea, double t, double travel, const double **cv, con
         *cv = sea->cw; *sv = sea->sw;
         return;
     }
-    for (j = 0; j < n; j++)
-        sincos_fast(sea->omega[j] * t - sea->kc[j] * travel - sea->phase[j], &sea->sw[j],
-                    &sea->cw[j]);
+    phases(n, sea->omega, sea->kc, sea->phase, t, travel, sea->cw);   /* cw: scratch */
+    sk_sincos_n(n, sea->cw, sea->sw, sea->cw);
     *cv = sea->cw; *sv = sea->sw;
+}
+
+/* sum_j a[j] c[j] + b[j] s[j] over the n irregular components (the hot loop of the FMU):
+ * two partial sums, of the even and of the odd j, each in the order of j, added at the end
+ * (so the SSE2 code, one partial sum per lane, gives bit for bit the scalar results). */
+#if !defined(__SSE2__)
+static double row_sum(int n, const double *a, const double *b, const double *c,
+                      const double *s)
+{
+    int j;
+    double even = 0.0, odd = 0.0;
+    for (j = 0; j + 1 < n; j += 2) {
+        even += a[j] * c[j] + b[j] * s[j];
+        odd += a[j + 1] * c[j + 1] + b[j + 1] * s[j + 1];
+    }
+    if (j < n) even += a[j] * c[j] + b[j] * s[j];
+    return even + odd;
+}
+#endif
+
+/* row_sum of three rows (a[r], b[r]) at once (the phasors loaded once for the three) */
+static void row_sums3(int n, const double *const a[3], const double *const b[3],
+                      const double *c, const double *s, double out[3])
+{
+#if defined(__SSE2__)
+    int j = 0, r;
+    __m128d acc0 = _mm_setzero_pd(), acc1 = _mm_setzero_pd(), acc2 = _mm_setzero_pd();
+    const double *a0 = a[0], *a1 = a[1], *a2 = a[2], *b0 = b[0], *b1 = b[1], *b2 = b[2];
+    double lanes[6];
+    for (; j + 1 < n; j += 2) {
+        __m128d vc = _mm_loadu_pd(c + j), vs = _mm_loadu_pd(s + j);
+        acc0 = _mm_add_pd(acc0, _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(a0 + j), vc),
+                                           _mm_mul_pd(_mm_loadu_pd(b0 + j), vs)));
+        acc1 = _mm_add_pd(acc1, _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(a1 + j), vc),
+                                           _mm_mul_pd(_mm_loadu_pd(b1 + j), vs)));
+        acc2 = _mm_add_pd(acc2, _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(a2 + j), vc),
+                                           _mm_mul_pd(_mm_loadu_pd(b2 + j), vs)));
+    }
+    _mm_storeu_pd(lanes, acc0);
+    _mm_storeu_pd(lanes + 2, acc1);
+    _mm_storeu_pd(lanes + 4, acc2);
+    for (r = 0; r < 3; r++) {
+        double even = lanes[2 * r], odd = lanes[2 * r + 1];
+        if (j < n) even += a[r][j] * c[j] + b[r][j] * s[j];
+        out[r] = even + odd;
+    }
+#else
+    int r;
+    for (r = 0; r < 3; r++) out[r] = row_sum(n, a[r], b[r], c, s);
+#endif
+}
+
+/* sum_j a[j] c[j], as row_sum */
+static double row_sum_cos(int n, const double *a, const double *c)
+{
+    int j = 0;
+    double even, odd;
+#if defined(__SSE2__)
+    __m128d acc = _mm_setzero_pd();
+    double lanes[2];
+    for (; j + 1 < n; j += 2)
+        acc = _mm_add_pd(acc, _mm_mul_pd(_mm_loadu_pd(a + j), _mm_loadu_pd(c + j)));
+    _mm_storeu_pd(lanes, acc);
+    even = lanes[0];
+    odd = lanes[1];
+#else
+    even = odd = 0.0;
+    for (; j + 1 < n; j += 2) {
+        even += a[j] * c[j];
+        odd += a[j + 1] * c[j + 1];
+    }
+#endif
+    if (j < n) even += a[j] * c[j];
+    return even + odd;
 }
 
 void sk_sea_fill(const sk_model *m, sk_sea *sea, double t, double travel, double *v)
@@ -267,39 +447,47 @@ void sk_sea_fill(const sk_model *m, sk_sea *sea, double t, double travel, double
     }
     /* the irregular sea */
     if (sea->n > 0) {
-        int np = m->npoints;
+        int n = sea->n;
+        const double *cv, *sv;
         if (!sea->cache_valid || sea->cache_speed != speed) {
-            for (j = 0; j < sea->n; j++) {
-                sk_excitation_lookup(m, sea->omega[j], sea->heading_deg[j], speed,
-                                     sea->xre + 6 * j, sea->xim + 6 * j);
-                component_terms(m, np, sea->amp[j], sea->heading_deg[j], sea->k[j],
-                                sea->xre + 6 * j, sea->xim + 6 * j, sea->pc + np * j,
-                                sea->ps + np * j, sea->kc + j);
+            for (j = 0; j < n; j++) {   /* by rows: see sk_excitation.h */
+                double xr[6], xi[6], apc[64], aps[64];
+                int d;
+                sk_excitation_lookup(m, sea->omega[j], sea->heading_deg[j], speed, xr, xi);
+                component_terms(m, npts, sea->amp[j], sea->heading_deg[j], sea->k[j], xr, xi,
+                                apc, aps, sea->kc + j);
+                for (d = 0; d < 6; d++) {
+                    sea->xre[d * n + j] = xr[d];
+                    sea->xim[d * n + j] = -xi[d];
+                }
+                for (q = 0; q < npts; q++) {
+                    sea->pc[q * n + j] = apc[q];
+                    sea->ps[q * n + j] = aps[q];
+                }
             }
             sea->cache_speed = speed;
             sea->cache_valid = 1;
         }
-        {   /* add_component inlined, the sums in registers (the hot loop of the FMU) */
-            double f0 = 0.0, f1 = 0.0, f2 = 0.0, f3 = 0.0, f4 = 0.0, f5 = 0.0, e0 = 0.0;
-            const double *cv, *sv;
-            phasors(sea, t, travel, &cv, &sv);
-            for (j = 0; j < sea->n; j++) {
-                const double *xr = sea->xre + 6 * j, *xi = sea->xim + 6 * j;
-                const double *apc = sea->pc + np * j, *aps = sea->ps + np * j;
-                double cp = cv[j], sp = sv[j];
-                f0 += xr[0] * cp - xi[0] * sp;
-                f1 += xr[1] * cp - xi[1] * sp;
-                f2 += xr[2] * cp - xi[2] * sp;
-                f3 += xr[3] * cp - xi[3] * sp;
-                f4 += xr[4] * cp - xi[4] * sp;
-                f5 += xr[5] * cp - xi[5] * sp;
-                e0 += sea->amp[j] * cp;
-                for (q = 0; q < npts; q++) elev_pts[q] += apc[q] * cp + aps[q] * sp;
+        phasors(sea, t, travel, &cv, &sv);
+        {   /* the rows: 6 dofs, then the points; three at a time (the last group padded by
+             * repeating its last row) */
+            int nrows = 6 + npts, r, k;
+            for (r = 0; r < nrows; r += 3) {
+                const double *a[3], *b[3];
+                double out[3];
+                for (k = 0; k < 3; k++) {
+                    int rr = r + k < nrows ? r + k : nrows - 1;
+                    a[k] = rr < 6 ? sea->xre + rr * n : sea->pc + (rr - 6) * n;
+                    b[k] = rr < 6 ? sea->xim + rr * n : sea->ps + (rr - 6) * n;
+                }
+                row_sums3(n, a, b, cv, sv, out);
+                for (k = 0; k < 3 && r + k < nrows; k++) {
+                    if (r + k < 6) force[r + k] += out[k];
+                    else elev_pts[r + k - 6] += out[k];
+                }
             }
-            force[0] += f0; force[1] += f1; force[2] += f2;
-            force[3] += f3; force[4] += f4; force[5] += f5;
-            elev0 += e0;
         }
+        elev0 += row_sum_cos(n, sea->amp, cv);
     }
     for (j = 0; j < 6; j++)
         if (m->excitation_offset[j] >= 0) v[m->excitation_offset[j]] = force[j];

@@ -16,9 +16,11 @@ typedef struct {
     double *heading_deg;    /* (n,) mu, deg */
     double *phase;          /* (n,) eps, rad */
     double *k;              /* (n,) wave number, rad/m */
-    double *xre, *xim;      /* (n, 6) excitation amp * X at cache_speed (N, N.m) */
+    /* by rows (dof or point) of n, so that the sums over the components run along rows:
+     * force_d = sum_j xre[d n + j] cos psi_j + xim[d n + j] sin psi_j */
+    double *xre, *xim;      /* (6, n) amp Re X, -amp Im X at cache_speed (N, N.m) */
     double *kc;             /* (n,) k cos mu, rad/m (cache) */
-    double *pc, *ps;        /* (n, npoints) amp cos, amp sin of k (x cos mu + y sin mu) */
+    double *pc, *ps;        /* (npoints, n) amp cos, amp sin of k (x cos mu + y sin mu) */
     double cache_speed;
     int cache_valid;
     /* phasors cos, sin of psi_j at (ph_t, ph_x), kept for the fill at that time; scratch */
@@ -61,5 +63,8 @@ void sk_sea_announce_step(sk_sea *sea, double t1, double x1, double t2, double x
 /* sin and cos of x, to 1 ulp (absolute error <= 2.3e-16): Cody-Waite reduction by pi/2 and
  * the fdlibm kernels for |x| < 8e5, libm beyond (deterministic, no global state). */
 void sk_sincos(double x, double *s, double *c);
+/* sk_sincos of x[0..n-1] into s, c (bit for bit; x may alias s or c): two at a time with
+ * SSE2 where the compiler targets it. */
+void sk_sincos_n(int n, const double *x, double *s, double *c);
 
 #endif

@@ -21,8 +21,9 @@ typedef struct {
     int *piv;
     int newton_max;       /* iterations per Jacobian (default 8) */
     int newton_fast;      /* a stage needing more iterations refreshes the matrix (default 4:
-                           * the linear model needs 2; the nonlinear heave-pitch-roll model
-                           * 3-4 even with a fresh matrix, whose Jacobian costs ~9 rhs) */
+                           * a linear model needs 2, or 1 when declared affine; the nonlinear
+                           * heave-pitch-roll model 3-4 even with a fresh matrix, whose
+                           * Jacobian costs ~9 rhs) */
     double rtol;          /* Newton: corrections relative to the stage terms (default 1e-12) */
     /* the factors of the Newton matrix, in compressed rows (see sk_integrator.c) */
     int lu_valid;         /* factors valid for gh = lu_gh */

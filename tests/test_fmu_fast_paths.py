@@ -217,3 +217,44 @@ def test_fmu_fast_path_matches_the_iterated_path(built):  # noqa: F811
     # rounding of one correction per stage, 800 stages of a lightly damped system
     assert np.max(np.abs(fast - slow)) <= 1e-11 * np.max(np.abs(slow))
     assert not np.array_equal(fast, slow)
+
+
+def test_wave_sums_are_bitwise_the_same_with_and_without_sse2(built, tmp_path):  # noqa: F811
+    """fmu_src/sk_excitation.c sums the irregular sea two components per SSE2 register (and
+    evaluates sin/cos two at a time); its scalar fallback (compilers without SSE2) does the
+    same operations in the same order. Through the C driver, 120 s of an irregular sea with
+    an even and an odd number of components (the odd one takes the scalar tail): the two
+    builds give the same heave trace bit for bit (FNV fingerprint of every step), and so do
+    repeated runs."""
+    if shutil.which("gcc") is None:
+        pytest.skip("needs gcc")
+    src = Path(built[2][2]) / "sources"
+    objs = []
+    for f in ("model_data.c", "skm_casadi.c"):   # generated: compiled once, plainly
+        o = tmp_path / (f + ".o")
+        res = subprocess.run(["gcc", "-std=c99", "-O0", "-w", "-c", str(src / f), "-o", str(o)],
+                             capture_output=True, text=True)
+        assert res.returncode == 0, res.stderr
+        objs.append(str(o))
+    hand = [str(src / f) for f in ("fmi2.c", "sk_instance.c", "sk_integrator.c",
+                                   "sk_excitation.c", "sk_derivatives.c", "sk_waves.c")]
+    hand += [str(p) for p in sorted(src.glob("sk_*.c")) if str(p) not in hand]
+    runs = {}
+    for label, flags in (("sse2", []), ("scalar", ["-U__SSE2__"])):
+        exe = tmp_path / f"driver_{label}"
+        res = subprocess.run(["gcc", "-std=c99", "-O2", *flags, "-DSK_HAVE_WAVES", "-I", str(src),
+                              str(FMU_SRC / "driver" / "sk_driver.c"), *hand, *objs, "-o",
+                              str(exe), "-lm"], capture_output=True, text=True)
+        assert res.returncode == 0, res.stderr
+        for n in (100, 37):
+            out = [subprocess.run([str(exe), "bench", "120", "0.05", str(n)], capture_output=True,
+                                  text=True, timeout=120, check=True).stdout.split()
+                   for _ in range(2 if label == "sse2" else 1)]
+            words = out[0]
+            runs[label, n] = words[words.index("trace_fnv") + 1]
+            assert float(words[-1]) > 0.01            # heave RMS, m: a real sea
+            if len(out) == 2:
+                assert out[1][out[1].index("trace_fnv") + 1] == runs[label, n]
+    for n in (100, 37):
+        assert runs["sse2", n] == runs["scalar", n]
+    assert runs["sse2", 100] != runs["sse2", 37]

@@ -3,7 +3,8 @@
  * benchmark.  Usage:
  *     sk_driver check                         exercise the API, exit 0 when all checks pass
  *     sk_driver bench STOP STEP COMPONENTS    irregular JONSWAP sea Hs 4 m, Tp 10 s; prints
- *                                             the CPU time of the steps and the heave RMS
+ *                                             the CPU time of the steps, a fingerprint of
+ *                                             the heave trace and the heave RMS
  *     sk_driver bench-regular STOP STEP AMPLITUDE OMEGA HEADING
  *                                             the same in one regular wave (models without
  *                                             the sea.* parameters, e.g. the nonlinear one)
@@ -158,6 +159,17 @@ static int check(void)
     return failures ? 1 : 0;
 }
 
+/* FNV-1a of the bytes of x into h: a fingerprint of the whole heave trace, equal for two
+ * runs only if every output is bit for bit the same */
+static unsigned long long fnv1a(unsigned long long h, double x)
+{
+    unsigned char b[sizeof x];
+    size_t k;
+    memcpy(b, &x, sizeof x);
+    for (k = 0; k < sizeof x; k++) h = (h ^ b[k]) * 1099511628211ULL;
+    return h;
+}
+
 static int bench(double stop, double step, int components)
 {
     fmi2Component c = fmi2Instantiate("bench", fmi2CoSimulation, SK_MODEL.token, "", &CALLBACKS,
@@ -165,6 +177,7 @@ static int bench(double stop, double step, int components)
     fmi2ValueReference ivr[3], rvr[3], heave = vr_of("motion.heave");
     fmi2Integer ival[3];
     fmi2Real rval[3], y = 0.0, sum2 = 0.0;
+    unsigned long long hash = 14695981039346656037ULL;
     clock_t t0;
     long i, n = (long)floor(stop / step + 0.5);
     ivr[0] = vr_of("sea.spectrum"); ivr[1] = vr_of("sea.components"); ivr[2] = vr_of("sea.seed");
@@ -181,9 +194,10 @@ static int bench(double stop, double step, int components)
         if (fmi2DoStep(c, (double)i * step, step, fmi2True) != fmi2OK) return 2;
         fmi2GetReal(c, &heave, 1, &y);
         sum2 += y * y;
+        hash = fnv1a(hash, y);
     }
-    printf("wall_s %.6f steps %ld heave_rms %.17g\n", (double)(clock() - t0) / CLOCKS_PER_SEC,
-           n, sqrt(sum2 / (double)n));
+    printf("wall_s %.6f steps %ld trace_fnv %016llx heave_rms %.17g\n",
+           (double)(clock() - t0) / CLOCKS_PER_SEC, n, hash, sqrt(sum2 / (double)n));
     fmi2FreeInstance(c);
     return 0;
 }
@@ -193,15 +207,17 @@ static int bench_regular(double stop, double step, double amp, double omega, dou
     fmi2Component c = start("bench", amp, omega, heading);
     fmi2ValueReference heave = vr_of("motion.heave");
     fmi2Real y = 0.0, sum2 = 0.0;
+    unsigned long long hash = 14695981039346656037ULL;
     clock_t t0 = clock();
     long i, n = (long)floor(stop / step + 0.5);
     for (i = 0; i < n; i++) {
         if (fmi2DoStep(c, (double)i * step, step, fmi2True) != fmi2OK) return 2;
         fmi2GetReal(c, &heave, 1, &y);
         sum2 += y * y;
+        hash = fnv1a(hash, y);
     }
-    printf("wall_s %.6f steps %ld heave_rms %.17g\n", (double)(clock() - t0) / CLOCKS_PER_SEC,
-           n, sqrt(sum2 / (double)n));
+    printf("wall_s %.6f steps %ld trace_fnv %016llx heave_rms %.17g\n",
+           (double)(clock() - t0) / CLOCKS_PER_SEC, n, hash, sqrt(sum2 / (double)n));
     fmi2FreeInstance(c);
     return 0;
 }
