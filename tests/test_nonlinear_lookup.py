@@ -16,7 +16,11 @@ import pytest
 import scipy.interpolate
 
 from seakeep_model.errors import SeakeepError
-from seakeep_model.motion.nonlinear.lookup import cubic_spline, piecewise_polynomial
+from seakeep_model.motion.nonlinear.lookup import (
+    cubic_spline,
+    piecewise_polynomial,
+    station_cubic_splines,
+)
 
 
 def _table(grid: np.ndarray) -> np.ndarray:
@@ -151,3 +155,28 @@ def test_bad_tables_are_refused():
         cubic_spline("t", [0.0, 1.0, 2.0, 3.0], [0.0, np.nan, 2.0, 3.0])
     with pytest.raises(SeakeepError, match=">= 4 grid points"):
         cubic_spline("t", [0.0, 1.0, 2.0], [0.0, 1.0, 2.0])
+
+
+def test_station_table_equals_the_single_station_splines():
+    """One table for all stations, (i, x) -> station i's splines: equal to each station's own
+    lookup to 1e-13 of the largest value over the stations (the coefficients share one
+    integer scale per column over all stations), the station index out of range clamped, and
+    the Jacobian w.r.t. x free of interpolant derivative calls."""
+    grid = _grids()["uniform"]
+    base = _table(grid)
+    stations = np.stack([base * (0.2 + 0.4 * s) + s for s in range(5)])   # (5, 3, G)
+    f_all = station_cubic_splines("st", grid, stations)
+    x = _points(grid, np.random.default_rng(11))
+    scale = np.max(np.abs(stations), axis=(0, 2))[:, None]
+    for i in range(5):
+        own = np.array(cubic_spline("own", grid, stations[i]).map(x.size)(x))
+        shared = np.array(f_all.map(x.size)(np.full(x.size, float(i)), x))
+        assert np.max(np.abs(shared - own) / scale) < 1e-13
+    edge = np.array(f_all.map(2)(np.array([-3.0, 9.0]), np.zeros(2)))
+    inner = np.array(f_all.map(2)(np.array([0.0, 4.0]), np.zeros(2)))
+    assert np.array_equal(edge, inner)
+    i, h = ca.SX.sym("i"), ca.SX.sym("h")
+    jac = ca.Function("jst", [i, h], [ca.jacobian(f_all(i, h), h)])
+    gen = ca.CodeGenerator("lookupcheck.c")
+    gen.add(jac)
+    assert not re.search(r"jac_|fwd\d|adj\d|interpn_grad", gen.dump())

@@ -31,6 +31,12 @@ wigley ODE (21 stations, 69 lookups) went from ~613k to ~138k instructions per e
 
 The argument is clamped to the grid: beyond it the outputs are held at the end values (zero
 derivative), which callers extend (e.g. the linear continuation of the volume function).
+
+station_cubic_splines puts the tables of all stations in one table with the station index as
+an input, for a per-station model function written once and called for every station: the
+generated straight-line code is then one station long instead of S (the unrolled model's
+ODE code, ~0.5 MB of machine code for 21 stations, does not fit the instruction cache: 4.8 %
+I1 misses against 0.8 % before, so it runs at ~1 instruction per cycle).
 Values at the knots and the polynomial's continuity across them are exact to round-off
 (adjacent cells agree at the shared knot to a few ulp of the column's magnitude).
 """
@@ -77,26 +83,30 @@ def piecewise_polynomial(name: str, grid, coefficients) -> ca.Function:
     coefficients: (deg+1, G-1, n_out) in scipy.interpolate.PPoly order (highest power first,
     in the physical offset x - grid[k]). x is clamped to [grid[0], grid[-1]].
     """
-    g = _grid(grid, name)
     c = np.asarray(coefficients, dtype=float)
-    if c.ndim == 2:
-        c = c[:, :, None]
+    return _lookup(name, _grid(grid, name), (c[:, :, None] if c.ndim == 2 else c)[None],
+                   station_input=False)
+
+
+def _lookup(name: str, g: np.ndarray, c: np.ndarray, station_input: bool) -> ca.Function:
+    """The lookup of stacked coefficients c (S, deg+1, G-1, n_out); with station_input the
+    Function is (i, x) -> y with the integer station index i (floored, clamped to 0..S-1)."""
     n_cells = g.size - 1
-    if c.ndim != 3 or c.shape[1] != n_cells or not np.all(np.isfinite(c)):
+    if c.ndim != 4 or c.shape[2] != n_cells or not np.all(np.isfinite(c)):
         raise SeakeepError(f"lookup '{name}': coefficients must be finite, (deg+1, "
-                           f"{n_cells}, n_out); got {c.shape}")
-    deg, n_out = c.shape[0] - 1, c.shape[2]
+                           f"{n_cells}, n_out); got {c.shape[1:]}")
+    n_st, deg, n_out = c.shape[0], c.shape[1] - 1, c.shape[3]
     width = np.diff(g)
     uniform = is_uniform(g)
-    # coefficients of the local coordinate t in [0, 1]: a_j = c_j width^j
-    a = np.stack([c[deg - j] * width[:, None] ** j for j in range(deg + 1)])  # (deg+1, C, n)
-    cols = [a[j] for j in range(deg + 1)]
+    # coefficients of the local coordinate t in [0, 1]: a_j = c_j width^j; rows (S*C, n_cols)
+    cols = [c[:, deg - j] * width[None, :, None] ** j for j in range(deg + 1)]  # (S, C, n)
     if not uniform:
-        cols += [g[:-1, None], (1.0 / width)[:, None]]
-    rows = np.concatenate(cols, axis=1)                       # (C, n_cols)
+        cols += [np.broadcast_to(g[None, :-1, None], (n_st, n_cells, 1)),
+                 np.broadcast_to((1.0 / width)[None, :, None], (n_st, n_cells, 1))]
+    rows = np.concatenate(cols, axis=2).reshape(n_st * n_cells, -1)
     ints, scale = _encode(rows)
-    cell_grid = np.arange(n_cells, dtype=float)
-    if n_cells == 1:                                          # interpolant needs 2 points
+    cell_grid = np.arange(rows.shape[0], dtype=float)
+    if rows.shape[0] == 1:                                    # interpolant needs 2 points
         cell_grid, ints = np.array([0.0, 1.0]), np.vstack([ints, ints])
     table = ca.interpolant(f"{name}_cells", "linear", [cell_grid], ints.ravel().tolist(),
                            {"lookup_mode": ["exact"], "is_diff_in": [False]})
@@ -109,7 +119,11 @@ def piecewise_polynomial(name: str, grid, coefficients) -> ca.Function:
                                {"lookup_mode": ["binary"], "is_diff_in": [False]})
         u = index(xc)
     k = ca.fmin(ca.fmax(ca.floor(u), 0.0), float(n_cells - 1))
-    row = table(k)
+    station = ca.SX.sym("i")
+    if station_input:
+        row = table(ca.fmin(ca.fmax(ca.floor(station), 0.0), float(n_st - 1)) * n_cells + k)
+    else:
+        row = table(k)
     coef = [ca.floor(row[i]) * float(scale[i]) for i in range(rows.shape[1])]
     if uniform:
         t = u - k
@@ -121,7 +135,37 @@ def piecewise_polynomial(name: str, grid, coefficients) -> ca.Function:
         for j in range(deg - 1, -1, -1):
             val = coef[j * n_out + m] + t * val
         out.append(val)
+    if station_input:
+        return ca.Function(name, [station, x], [ca.vertcat(*out)], ["i", "x"], ["y"])
     return ca.Function(name, [x], [ca.vertcat(*out)], ["x"], ["y"])
+
+
+def _not_a_knot(name: str, g: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """PPoly coefficients (4, G-1, ...) of the not-a-knot cubic splines of values (..., G)."""
+    if not np.all(np.isfinite(values)):
+        raise SeakeepError(f"lookup '{name}': the values must be finite")
+    if g.size < 4:
+        raise SeakeepError(f"lookup '{name}': a not-a-knot cubic needs >= 4 grid points")
+    return scipy.interpolate.CubicSpline(g, values, axis=-1, bc_type="not-a-knot").c
+
+
+def station_cubic_splines(name: str, grid, values) -> ca.Function:
+    """SX Function (i, x) -> (n_out,): station i's not-a-knot cubic splines of values
+    (S, n_out, G) on the common grid (G,), all stations in one table (row i*(G-1) + cell).
+
+    For a per-station model function written once and called for every station (one copy of
+    its code: the station index is an input, integer-valued, floored and clamped to 0..S-1,
+    zero derivative). Coefficients are stored to 2^-52 of each column's largest magnitude
+    over all stations."""
+    g = _grid(grid, name)
+    v = np.asarray(values, dtype=float)
+    if v.ndim == 2:
+        v = v[:, None, :]
+    if v.ndim != 3 or v.shape[2] != g.size:
+        raise SeakeepError(f"lookup '{name}': values must be (stations, n_out, {g.size}); "
+                           f"got {v.shape}")
+    c = _not_a_knot(name, g, v)                               # (4, G-1, S, n_out)
+    return _lookup(name, g, np.moveaxis(c, 2, 0), station_input=True)
 
 
 def cubic_spline(name: str, grid, values) -> ca.Function:
@@ -130,9 +174,4 @@ def cubic_spline(name: str, grid, values) -> ca.Function:
     C2, exact at the knots; x clamped to the grid."""
     g = _grid(grid, name)
     v = np.asarray(values, dtype=float).reshape(-1, g.size)
-    if not np.all(np.isfinite(v)):
-        raise SeakeepError(f"lookup '{name}': the values must be finite")
-    if g.size < 4:
-        raise SeakeepError(f"lookup '{name}': a not-a-knot cubic needs >= 4 grid points")
-    spline = scipy.interpolate.CubicSpline(g, v, axis=1, bc_type="not-a-knot")
-    return piecewise_polynomial(name, g, spline.c)
+    return piecewise_polynomial(name, g, _not_a_knot(name, g, v))
