@@ -5,12 +5,14 @@ nonlinear heave-pitch-roll FMU (seakeep_model.motion.nonlinear, with the sea at 
 from fmu_src/sk_station_waves.c) and the linear FMU of the same hull, both through the minimal
 C driver (fmu_src/driver/sk_driver.c `bench`: JONSWAP Hs 4 m, Tp 10 s, mu 150 deg,
 long-crested, seed 1) with 50 components at 0.05 s communication steps (= solver.max_step),
-in one run. Reported: x real time of each (CPU time of the stepping loop, the driver's
-clock()) and the ratio nonlinear / linear time. Goal (issue): the nonlinear FMU >= 2000 x
-real time.
+in one run (the driver compiled from the generated sources with the FMU's own flags).
+Reported: x real time of each (CPU time of the stepping loop, the driver's clock()), the
+ratio nonlinear / linear time, and the cost of one station-sea fill (sk_station_waves_eval
+alone, twice per step). Goal (issue): the nonlinear FMU >= 2000 x real time.
 
-quick=True: 11 stations, 60 s of sea (a smoke run; the nonlinear FMU still takes about a
-minute to compile). Full: 40 stations, 600 s of sea (the nonlinear build takes minutes).
+quick=True: 11 stations, 60 s of sea (a smoke run; the nonlinear code still takes about a
+minute to compile). Full: 40 stations, 600 s of sea (its generated C is ~30 MB: the compile
+takes 10-20 minutes on a loaded 2-core machine).
 
     .venv/bin/python bench/bench_nonlinear.py [--quick] [--json]
 """
@@ -18,7 +20,6 @@ minute to compile). Full: 40 stations, 600 s of sea (the nonlinear build takes m
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import json
 import subprocess
 import tempfile
@@ -31,13 +32,32 @@ STEP = 0.05
 COMPONENTS = 50
 
 
-def _compile_driver():
-    """bench_fmu.compile_driver (the driver linked with every C source the FMU ships, -O2)."""
-    spec = importlib.util.spec_from_file_location("seakeep_bench_fmu_helpers",
-                                                  ROOT / "bench" / "bench_fmu.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module.compile_driver
+def compile_driver(model, directory: Path) -> Path:
+    """The C driver linked with the FMU's generated and hand-written sources (FMI 2 adapter),
+    compiled as the FMU's binary is (build_fmu.build: -O1 for generated files over
+    LARGE_SOURCE bytes, -O2 otherwise; two at a time): the same code without building the
+    archive first (one compile of the large generated file instead of two)."""
+    from build_fmu.build import LARGE_SOURCE, generate_sources
+
+    _, sources, defines, _ = generate_sources(model, directory, 2, "bench", STEP)
+    sources = [f for f in sources if f != "fmi3.c"]
+    flags = ["-std=c99", *[f"-D{d}" for d in defines], "-I", str(directory)]
+    jobs, objects = [], []
+    files = [(ROOT / "fmu_src" / "driver" / "sk_driver.c")] + [directory / f for f in sources]
+    for src in sorted(files, key=lambda f: -f.stat().st_size):
+        opt = "-O1" if src.stat().st_size > LARGE_SOURCE else "-O2"
+        obj = directory / (src.name + ".o")
+        objects.append(str(obj))
+        jobs.append(subprocess.Popen(["cc", opt, *flags, "-c", str(src), "-o", str(obj)]))
+        if len(jobs) >= 2:
+            if jobs.pop(0).wait():
+                raise RuntimeError(f"compiling for the driver failed ({src.name})")
+    for job in jobs:
+        if job.wait():
+            raise RuntimeError("compiling for the driver failed")
+    exe = directory / "sk_driver"
+    subprocess.run(["cc", *objects, "-o", str(exe), "-lm"], check=True, capture_output=True)
+    return exe
 
 
 def hull_file(directory: Path, n_stations: int) -> Path:
@@ -56,11 +76,56 @@ def _drive(exe: Path, sea_s: float) -> tuple[float, float]:
     return float(words[words.index("wall_s") + 1]), float(words[-1])
 
 
+FILL_HARNESS = r"""
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+#include "sk_station_waves.h"
+int main(int argc, char **argv)
+{
+    int ns = atoi(argv[1]), n = atoi(argv[2]), nb = 5, j, i, reps = 4000;
+    double *a = malloc(5 * (size_t)n * sizeof *a), *x = malloc((size_t)ns * sizeof *x);
+    double *out = malloc((size_t)(nb + 2 + ns * (3 + 5 * nb)) * sizeof *out), acc = 0.0;
+    sk_station_waves *sw = NULL;
+    clock_t t0;
+    for (j = 0; j < n; j++) {
+        double w = 0.3 + 1.8 * j / n;
+        a[j] = 0.1; a[n + j] = w; a[2 * n + j] = 150.0; a[3 * n + j] = j;
+        a[4 * n + j] = w * w / 9.81;
+    }
+    for (i = 0; i < ns; i++) x[i] = -50.0 + 100.0 * i / (ns - 1);
+    if (sk_station_waves_setup(&sw, n, a, a + n, a + 2 * n, a + 3 * n, a + 4 * n, ns, x, nb))
+        return 2;
+    t0 = clock();
+    for (i = 0; i < reps; i++) {
+        sk_station_waves_eval(sw, 0.05 * i, 0.25 * i, 5.0, 1.0, out);
+        acc += out[nb + 2];
+    }
+    printf("us %.6f %g\n", 1e6 * (double)(clock() - t0) / CLOCKS_PER_SEC / reps, acc);
+    sk_station_waves_free(&sw);
+    free(a); free(x); free(out);
+    return 0;
+}
+"""
+
+
+def fill_cost_us(n_stations: int, tmp: Path) -> float:
+    """CPU microseconds of one sk_station_waves_eval (M = 5, COMPONENTS components), -O2."""
+    src = tmp / "fill.c"
+    src.write_text(FILL_HARNESS)
+    exe = tmp / "fill"
+    fmu_src = ROOT / "fmu_src"
+    subprocess.run(["cc", "-std=c99", "-O2", "-I", str(fmu_src), str(src),
+                    str(fmu_src / "sk_station_waves.c"), str(fmu_src / "sk_excitation.c"),
+                    "-o", str(exe), "-lm"], check=True, capture_output=True)
+    out = subprocess.run([str(exe), str(n_stations), str(COMPONENTS)], check=True,
+                         capture_output=True, text=True).stdout.split()
+    return float(out[1])
+
+
 def report(n_stations: int = 40, sea_s: float = 600.0) -> dict:
-    from build_fmu import build_fmu
     from build_fmu.hull import model_from_hull
 
-    compile_driver = _compile_driver()
     out: dict = {"stations": n_stations, "components": COMPONENTS, "step_s": STEP,
                  "sea_s": sea_s}
     with tempfile.TemporaryDirectory() as tmp_name:
@@ -69,14 +134,17 @@ def report(n_stations: int = 40, sea_s: float = 600.0) -> dict:
         for kind in ("nonlinear", "linear"):
             t0 = time.perf_counter()
             sym = model_from_hull(hull, kind=kind)
-            fmu = build_fmu(sym, tmp / f"{kind}.fmu", 2, osp_beside=False, max_step=STEP)
-            build_s = time.perf_counter() - t0
             d = tmp / kind
             d.mkdir()
-            exe = compile_driver(fmu, d)
+            exe = compile_driver(sym, d)
+            build_s = time.perf_counter() - t0
             cpu, rms = _drive(exe, sea_s)
             out[kind] = {"states": sym.nx, "inputs": sym.nu, "build_s": build_s, "cpu_s": cpu,
                          "realtime_factor": sea_s / cpu, "heave_rms_m": rms}
+        out["station_fill_us"] = fill_cost_us(n_stations, tmp)
+    steps = sea_s / STEP
+    out["nonlinear_us_per_step"] = 1e6 * out["nonlinear"]["cpu_s"] / steps
+    out["station_fill_share"] = 2 * out["station_fill_us"] / out["nonlinear_us_per_step"]
     out["nonlinear_over_linear_time"] = out["nonlinear"]["cpu_s"] / out["linear"]["cpu_s"]
     return out
 
@@ -90,7 +158,10 @@ def run(quick: bool = False) -> dict:
                      "linear FMU (same hull and sea), x real time": li["realtime_factor"],
                      "nonlinear / linear FMU time": rep["nonlinear_over_linear_time"]}
     rep["goals"] = {label: GOAL}
-    rep["notes"] = [f"C driver, JONSWAP Hs 4 m Tp 10 s mu 150 deg, {rep['sea_s']:g} s of sea at "
+    rep["notes"] = [f"nonlinear FMU {rep['nonlinear_us_per_step']:.1f} us per step, of which "
+                    f"the station sea (2 fills of {rep['station_fill_us']:.1f} us) "
+                    f"{100 * rep['station_fill_share']:.0f} %",
+                    f"C driver, JONSWAP Hs 4 m Tp 10 s mu 150 deg, {rep['sea_s']:g} s of sea at "
                     f"{STEP} s steps; nonlinear {nl['states']} states, built in "
                     f"{nl['build_s']:.0f} s; heave RMS nonlinear {nl['heave_rms_m']:.3f} m, "
                     f"linear {li['heave_rms_m']:.3f} m"]
