@@ -14,6 +14,12 @@ quick=True: 11 stations, 60 s of sea (a smoke run; the nonlinear code still take
 minute to compile). Full: 40 stations, 600 s of sea (its generated C is ~30 MB: the compile
 takes 10-20 minutes on a loaded 2-core machine).
 
+Measured (2026-12-14, this 2-core machine shared with other jobs): 40 strips: nonlinear
+27 x real time (1.85 ms per step; generated C 30 MB, compiled at -O1 in ~15 min), linear
+17 100 x, ratio 635; one station-sea fill 26 us (3 % of the step: the model's CasADi code,
+not the wave runtime, is the cost); heave RMS 0.626 m nonlinear, 0.628 m linear. 11 strips:
+182 x (275 us per step), fill 5.9 us (4 %). Goal 2000 x: not met.
+
     .venv/bin/python bench/bench_nonlinear.py [--quick] [--json]
 """
 
