@@ -89,12 +89,14 @@ def compile_driver(fmu: Path, tmp: Path) -> Path:
 
 
 def _driver(exe: Path, duration: float, step: float, components: int,
-            prefix: tuple[str, ...] = ()) -> tuple[float, float, str]:
-    """(CPU s of the stepping loop, heave RMS, stderr) of one driver run."""
+            prefix: tuple[str, ...] = ()) -> tuple[float, float, str, str]:
+    """(CPU s of the stepping loop, heave RMS, stderr, fingerprint of the heave trace) of one
+    driver run."""
     proc = subprocess.run([*prefix, str(exe), "bench", repr(duration), repr(step),
                            str(components)], check=True, capture_output=True, text=True)
     words = proc.stdout.split()
-    return float(words[words.index("wall_s") + 1]), float(words[-1]), proc.stderr
+    return (float(words[words.index("wall_s") + 1]), float(words[-1]), proc.stderr,
+            words[words.index("trace_fnv") + 1])
 
 
 def callgrind_instructions(exe: Path, step: float, components: int, tmp: Path) -> float | None:
@@ -103,8 +105,8 @@ def callgrind_instructions(exe: Path, step: float, components: int, tmp: Path) -
     if not shutil.which("valgrind"):
         return None
     out = tmp / "callgrind.out"
-    _, _, err = _driver(exe, CALLGRIND_SEA_S, step, components,
-                        ("valgrind", "--tool=callgrind", f"--callgrind-out-file={out}"))
+    _, _, err, _ = _driver(exe, CALLGRIND_SEA_S, step, components,
+                           ("valgrind", "--tool=callgrind", f"--callgrind-out-file={out}"))
     refs = [line for line in err.splitlines() if "refs:" in line]
     if not refs:
         return None
@@ -174,13 +176,15 @@ def run(quick: bool = False, *, model: str | None = None, duration: float | None
         tmp = Path(tmp)
         fmu = build_fmu(sym, tmp / "bench.fmu", 2, osp_beside=False, max_step=step)
         exe = compile_driver(fmu, tmp)
-        best = None
+        best, prints = None, []
         for _ in range(1 if quick else repeats):   # best of `repeats`: the machine is shared
             w0 = time.perf_counter()
-            cpu, rms, _ = _driver(exe, duration, step, components)
+            cpu, rms, _, fnv = _driver(exe, duration, step, components)
             wall = time.perf_counter() - w0
             best = min(best or (cpu, wall, rms), (cpu, wall, rms))
+            prints.append(fnv)
         row("C driver (FMI 2 CS)", best[0], best[1], duration, best[2])
+        rows[-1]["trace_fnv"] = prints   # all equal: the repeated runs are bitwise equal
         instructions = None if quick else callgrind_instructions(exe, step, components, tmp)
 
         cpu, wall, res = _timed(lambda: simulate_fmu(
@@ -227,7 +231,9 @@ def run(quick: bool = False, *, model: str | None = None, duration: float | None
                   f"{scipy_window:g} s, both scaled linearly to {duration:g} s"
                   if python_window < duration or scipy_window < duration else
                   "every runner over the whole duration",
-                  "ratios of CPU times (best of the C driver runs)"],
+                  "ratios of CPU times (best of the C driver runs)",
+                  "C driver runs bitwise identical (heave trace fingerprints): "
+                  + ("yes" if len(set(rows[0]["trace_fnv"])) == 1 else "NO")],
     }
 
 
@@ -246,6 +252,10 @@ def print_report(rep: dict) -> None:
     if rep["callgrind_instructions_per_step"]:
         print(f"callgrind: {rep['callgrind_instructions_per_step']:,.0f} instructions per step "
               f"(C driver, {CALLGRIND_SEA_S:g} s of sea)")
+    fnv = rep["runs"][0].get("trace_fnv", [])
+    same = len(set(fnv)) == 1
+    print(f"C driver heave-trace fingerprint: {', '.join(sorted(set(fnv)))} "
+          + (f"({len(fnv)} runs, bitwise equal)" if same else f"({len(fnv)} runs DIFFER)"))
     if rep["nonlinear"]:
         nl = rep["nonlinear"]
         print(f"nonlinear wigley FMU, {nl['states']} states, regular wave {nl['wave']}: "

@@ -169,7 +169,7 @@ typedef union { double d[2]; __m128d v; } sk_pair;
 
 /* sincos_fast of two arguments in the lanes of an SSE2 register: the same operations in the
  * same order (no FMA: SSE2 has none), the quadrant by exact selections and sign flips, so
- * each lane is bit for bit sincos_fast of its argument (checked by tests/test_waves_c.py). */
+ * each lane is bit for bit sincos_fast of its argument (tests/test_fmu_fast_paths.py). */
 static void sincos_fast2(__m128d x, __m128d *s, __m128d *c)
 {
     SK_PAIR(TWO_OVER_PI, 0.63661977236758134308);

@@ -26,7 +26,6 @@
  * nnz(L + U) instead of n^2 (wigley, 81 states: ~600 instead of 6561). */
 #include "sk_integrator.h"
 
-#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -237,25 +236,25 @@ static int refresh_matrix(sk_sdirk *s, sk_jac_fn jac, void *ctx, double t, const
  * passes instead of five).  1 if Y is no longer finite. */
 static int solve_exact(sk_sdirk *s, double gh, const double *base, double *K)
 {
-    int n = s->n, i, q, bad = 0;
-    double *c = s->c, *Y = s->Y;
-    for (i = 0; i < n; i++) {
+    int n = s->n, i, q, end;
+    double *c = s->c, *Y = s->Y, chk = 0.0;
+    for (i = 0, q = 0; i < n; i++) {
         int g = s->gather[i];
         double sum = -(Y[g] - base[g] - gh * K[g]);
-        for (q = s->lp[i]; q < s->lp[i + 1]; q++) sum -= s->lx[q] * c[s->li[q]];
+        for (end = s->lp[i + 1]; q < end; q++) sum -= s->lx[q] * c[s->li[q]];
         c[i] = sum;
     }
-    for (i = n - 1; i >= 0; i--) {
+    for (i = n - 1, end = s->up[n]; i >= 0; end = s->up[i], i--) {
         int o = s->ord[i];
         double sum = c[i], y;
-        for (q = s->up[i]; q < s->up[i + 1]; q++) sum -= s->ux[q] * c[s->ui[q]];
+        for (q = s->up[i]; q < end; q++) sum -= s->ux[q] * c[s->ui[q]];
         c[i] = sum * s->dinv[i];
         y = Y[o] + c[i];
         Y[o] = y;
         K[o] = (y - base[o]) / gh;
-        bad |= !(fabs(y) <= DBL_MAX);
+        chk += y * 0.0;              /* stays 0 unless some y is Inf or NaN */
     }
-    return bad;
+    return chk != 0.0;
 }
 
 /* Solve Y = base + gh f(ts, Y) for Y (initial guess in s->Y); K = f(ts, Y) on exit.
