@@ -14,6 +14,7 @@
 
 #define SK_STATE_MAGIC 0x534b5331u   /* "SKS1" */
 #define SK_MAX_COMPONENTS 100000
+#define SK_MAX_HALVINGS 10       /* a failed substep is retried in halves, this deep */
 #define SK_MAX_SUBSTEPS 1e6      /* substeps in one doStep: a step needing more is refused (Error), so one call
                                  * stays bounded (~1 s at 81 states here) */
 
@@ -559,6 +560,44 @@ int sk_get_derivatives(sk_instance *s, double *dx, size_t nx)
 
 /* ---- Co-Simulation -------------------------------------------------------------------- */
 
+/* One SDIRK2 substep from ti to ti + sub: the wave runtime told the stage times, the event
+ * flags sampled once accepted.  0, the integrator's code (1 Newton, 2 model, 3 singular;
+ * the state is then unchanged) or -1 (event evaluation failed, logged as an Error). */
+static int advance(sk_instance *s, double ti, double sub)
+{
+    int rc;
+    if (s->sea.n > 0) {      /* the wave runtime may share work between the two stages */
+        double ts[2];
+        sk_sdirk_stage_times(ti, sub, ts);
+        sk_sea_announce_step(&s->sea, ts[0], travel_at(s, ts[0]), ts[1], travel_at(s, ts[1]),
+                             sk_sdirk_stage_interval(sub), role(s, SK_ROLE_SHIP_SPEED, 0.0));
+    }
+    rc = sk_sdirk_step(&s->sdirk, rhs_cb, jac_cb, s, ti, sub, s->v + OFF_X(s->m));
+    if (!rc && s->m->nev_flags > 0) {   /* an accepted substep: sample the event flags */
+        double te[2];
+        sk_sdirk_stage_times(ti, sub, te);
+        if (sample_events(s, te[1], 0) != SK_OK) return -1;
+    }
+    return rc;
+}
+
+/* A substep that fails is retried as two halves (the Newton matrix is refreshed for the new
+ * step size), recursively down to SK_MAX_HALVINGS halvings: a step that a transient or a
+ * non-smooth point of the model makes too large is taken in smaller pieces instead of being
+ * discarded.  On failure *failed_at and *smallest tell where and with which substep. */
+static int advance_split(sk_instance *s, double ti, double sub, int depth, double *failed_at,
+                         double *smallest)
+{
+    int rc = advance(s, ti, sub);
+    if (rc <= 0) return rc;
+    if (sub < *smallest) *smallest = sub;
+    *failed_at = ti;
+    if (depth >= SK_MAX_HALVINGS) return rc;
+    rc = advance_split(s, ti, 0.5 * sub, depth + 1, failed_at, smallest);
+    if (rc) return rc;
+    return advance_split(s, ti + 0.5 * sub, 0.5 * sub, depth + 1, failed_at, smallest);
+}
+
 int sk_do_step(sk_instance *s, double t, double h)
 {
     const sk_model *m = s->m;
@@ -584,33 +623,21 @@ int sk_do_step(sk_instance *s, double t, double h)
     sk_events_save(s, ev0);
     tt = s->time;
     for (i = 0; i < n; i++) {
-        double ti = tt + (double)i * sub, ts[2];
-        if (s->sea.n > 0) {      /* the wave runtime may share work between the two stages */
-            sk_sdirk_stage_times(ti, sub, ts);
-            sk_sea_announce_step(&s->sea, ts[0], travel_at(s, ts[0]), ts[1],
-                                 travel_at(s, ts[1]), sk_sdirk_stage_interval(sub),
-                                 role(s, SK_ROLE_SHIP_SPEED, 0.0));
-        }
-        rc = sk_sdirk_step(&s->sdirk, rhs_cb, jac_cb, s, ti, sub, s->v + OFF_X(m));
-        if (!rc && m->nev_flags > 0) {   /* an accepted substep: sample the event flags */
-            double te[2];
-            sk_sdirk_stage_times(ti, sub, te);
-            if (sample_events(s, te[1], 0) != SK_OK) {
-                memcpy(s->v + OFF_X(m), x0, (size_t)m->nx * sizeof(double));
-                sk_events_restore(s, ev0);
-                s->dirty = 1;
-                return SK_ERROR;
-            }
-        }
+        double ti = tt + (double)i * sub, failed_at = ti, smallest = sub;
+        rc = advance_split(s, ti, sub, 0, &failed_at, &smallest);
         if (rc) {
             memcpy(s->v + OFF_X(m), x0, (size_t)m->nx * sizeof(double));
             sk_events_restore(s, ev0);
             s->dirty = 1;
-            sk_log(s, SK_DISCARD, "logStatusDiscard",
-                   "fmiDoStep: %s at t = %g s (substep %g s); step discarded, state unchanged",
-                   rc == 1 ? "Newton iterations did not converge"
-                   : rc == 3 ? "singular Newton matrix" : "model evaluation failed", ti, sub);
-            return SK_DISCARD;
+            if (rc < 0) return SK_ERROR;   /* the event evaluation failed: logged */
+            /* Error, not Discard: the substep was already halved SK_MAX_HALVINGS times, so a
+             * master's retry with a smaller communication step cannot help (FMPy's
+             * simulate_fmu would retry a Discard forever) */
+            return error(s, "fmiDoStep: %s at t = %.9g s even with substeps of %g s "
+                         "(%d halvings of %g s); the state is restored to t = %g s",
+                         rc == 1 ? "Newton iterations did not converge"
+                         : rc == 3 ? "singular Newton matrix" : "model evaluation failed",
+                         failed_at, smallest, SK_MAX_HALVINGS, sub, tt);
         }
     }
     s->time = tt + h;

@@ -4,10 +4,10 @@
  *     x1 = x + h ((1 - g) K1 + g K2)              (stiffly accurate: x1 = stage 2 value)
  * Each stage value Y solves Y = x + h a + g h f(t_s, Y), by simplified Newton iterations
  * with the matrix I - g h J, iterated until the corrections are below rtol of the stage
- * terms (for a linear model one iteration is exact; the second confirms convergence, so a
- * model declared affine, sk_sdirk_set_affine, with the exact matrix takes one).  On
- * convergence the stage derivative is taken from the stage equation, K = (Y - base) / (g h),
- * which saves one evaluation of f per stage.
+ * terms or of the states' nominal value 1 (for a linear model one iteration is exact; the
+ * second confirms convergence, so a model declared affine, sk_sdirk_set_affine, with the
+ * exact matrix takes one).  On convergence the stage derivative is taken from the stage
+ * equation, K = (Y - base) / (g h), which saves one evaluation of f per stage.
  *
  * The iteration matrix (J at the start of a step) is kept across steps, as Radau5/SDIRK
  * codes do: it is refreshed at the start of the next step when a stage needed more than
@@ -31,6 +31,13 @@
 #include <string.h>
 
 #define SK_GAMMA 0.29289321881345247560   /* 1 - 1/sqrt(2) */
+/* The states' nominal magnitude (the FMU declares 1 for every state), the floor of the
+ * scale of the convergence test: corrections are converged below rtol of the sum of the
+ * stage terms and the nominal value (as the Python simulator's |dz| <= tol (1 + |z|)).
+ * Without the floor a state that has decayed to rounding noise (the calm-water pitch of a
+ * ship at speed, 1e-12 rad after 30 s) demands corrections far below the rounding of its
+ * own residual, and Newton never converges. */
+#define SK_NOMINAL 1.0
 
 int sk_sdirk_init(sk_sdirk *s, int n)
 {
@@ -286,7 +293,7 @@ static int solve_stage(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, dou
                 /* correction relative to the size of the terms of this stage equation */
                 double d = s->c[k], scale, e;
                 i = s->ord[k];
-                scale = fabs(s->Y[i]) + fabs(base[i]) + fabs(gh * K[i]) + 1e-300;
+                scale = fabs(s->Y[i]) + fabs(base[i]) + fabs(gh * K[i]) + SK_NOMINAL;
                 e = fabs(d) / scale;
                 s->Y[i] += d;
                 if (!isfinite(s->Y[i])) return 1;
