@@ -18,6 +18,7 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Slave
+from nonlinear_helpers import SHALLOW_WIGLEY
 
 from build_fmu import build_fmu
 from build_fmu.variables import build_table
@@ -26,19 +27,6 @@ from seakeep_model.motion.nonlinear import NonlinearOptions, build_nonlinear_mod
 from seakeep_model.motion.nonlinear.events import PEAK_RULES, sampled_events
 
 G = 9.81
-SHALLOW_WIGLEY = """
-[ship]
-name = "wigley-shallow"
-[geometry]
-kind = "wigley"
-length = 100.0
-beam = 10.0
-draft = 4.0
-depth = 12.0
-[mass]
-cog = [0.0, 0.0, 0.0]
-gyradius = [3.5, 25.0, 25.0]
-"""
 FLAGS = ["event.bow_emergence", "event.slamming", "event.green_water"]
 SOURCES = ["slam.keel_immersion", "slam.relative_velocity", "slam.pressure",
            "bow.relative_motion"]

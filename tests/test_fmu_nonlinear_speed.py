@@ -22,26 +22,14 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
+from nonlinear_helpers import shallow_wigley
 
 from build_fmu import build_fmu
 from seakeep_model.hull import loads_hull
 from seakeep_model.motion.nonlinear import NonlinearOptions, build_nonlinear_model
 from seakeep_model.motion.timedomain import InputBuilder, simulate
 
-SHALLOW_WIGLEY_11 = """
-[ship]
-name = "wigley-shallow-11"
-[geometry]
-kind = "wigley"
-length = 100.0
-beam = 10.0
-draft = 4.0
-depth = 12.0
-n_stations = 11
-[mass]
-cog = [0.0, 0.0, 0.0]
-gyradius = [3.5, 25.0, 25.0]
-"""
+SHALLOW_WIGLEY_11 = shallow_wigley(11)
 SPEED = 5.0
 T_END = 60.0
 DT = 0.05

@@ -9,6 +9,7 @@ import math
 
 import numpy as np
 import pytest
+from nonlinear_helpers import SHALLOW_WIGLEY
 
 from seakeep_model.hull import load_hull, loads_hull
 from seakeep_model.motion.nonlinear import NonlinearOptions, build_nonlinear
@@ -22,19 +23,6 @@ from seakeep_model.motion.timedomain import simulate
 
 G = 9.81
 
-SHALLOW_WIGLEY = """
-[ship]
-name = "wigley-shallow"
-[geometry]
-kind = "wigley"
-length = 100.0
-beam = 10.0
-draft = 4.0
-depth = 12.0
-[mass]
-cog = [0.0, 0.0, 0.0]
-gyradius = [3.5, 25.0, 25.0]
-"""
 
 
 @pytest.fixture(scope="module")
