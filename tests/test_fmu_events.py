@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Slave
-from nonlinear_helpers import SHALLOW_WIGLEY
+from nonlinear_helpers import shallow_wigley
 
 from build_fmu import build_fmu
 from build_fmu.variables import build_table
@@ -38,7 +38,9 @@ SPEED = 5.0
 
 @pytest.fixture(scope="module")
 def fmu(tmp_path_factory):
-    model = build_nonlinear_model(loads_hull(SHALLOW_WIGLEY),
+    """The nonlinear FMU of the shallow Wigley with 11 stations (builds in ~50 s against
+    ~130 s for 21; the event counts and peaks checked here are the same rules either way)."""
+    model = build_nonlinear_model(loads_hull(shallow_wigley(11)),
                                   NonlinearOptions(sections_method="lewis", n_coarse=10))
     path = build_fmu(model, tmp_path_factory.mktemp("events") / "nl.fmu", 2, osp_beside=False)
     md = read_model_description(str(path))
