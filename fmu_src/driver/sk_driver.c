@@ -170,26 +170,15 @@ static unsigned long long fnv1a(unsigned long long h, double x)
     return h;
 }
 
-static int bench(double stop, double step, int components)
+/* Step an initialised instance n times by `step` from t = 0, print the CPU time and the heave
+ * trace's RMS and FNV-1a fingerprint, and free it.  0 on success, 2 on a failed step. */
+static int timed_steps(fmi2Component c, long n, double step)
 {
-    fmi2Component c = fmi2Instantiate("bench", fmi2CoSimulation, SK_MODEL.token, "", &CALLBACKS,
-                                      fmi2False, fmi2False);
-    fmi2ValueReference ivr[3], rvr[3], heave = vr_of("motion.heave");
-    fmi2Integer ival[3];
-    fmi2Real rval[3], y = 0.0, sum2 = 0.0;
+    fmi2ValueReference heave = vr_of("motion.heave");
+    fmi2Real y = 0.0, sum2 = 0.0;
     unsigned long long hash = 14695981039346656037ULL;
-    clock_t t0;
-    long i, n = (long)floor(stop / step + 0.5);
-    ivr[0] = vr_of("sea.spectrum"); ivr[1] = vr_of("sea.components"); ivr[2] = vr_of("sea.seed");
-    ival[0] = 1; ival[1] = components; ival[2] = 1;
-    rvr[0] = vr_of("sea.Hs"); rvr[1] = vr_of("sea.Tp"); rvr[2] = vr_of("sea.direction");
-    rval[0] = 4.0; rval[1] = 10.0; rval[2] = 150.0;
-    fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0);
-    fmi2EnterInitializationMode(c);
-    fmi2SetInteger(c, ivr, 3, ival);
-    fmi2SetReal(c, rvr, 3, rval);
-    if (fmi2ExitInitializationMode(c) != fmi2OK) { fprintf(stderr, "%s\n", last_message); return 2; }
-    t0 = clock();
+    clock_t t0 = clock();
+    long i;
     for (i = 0; i < n; i++) {
         if (fmi2DoStep(c, (double)i * step, step, fmi2True) != fmi2OK) return 2;
         fmi2GetReal(c, &heave, 1, &y);
@@ -202,24 +191,28 @@ static int bench(double stop, double step, int components)
     return 0;
 }
 
+static int bench(double stop, double step, int components)
+{
+    fmi2Component c = fmi2Instantiate("bench", fmi2CoSimulation, SK_MODEL.token, "", &CALLBACKS,
+                                      fmi2False, fmi2False);
+    fmi2ValueReference ivr[3], rvr[3];
+    fmi2Integer ival[3];
+    fmi2Real rval[3];
+    ivr[0] = vr_of("sea.spectrum"); ivr[1] = vr_of("sea.components"); ivr[2] = vr_of("sea.seed");
+    ival[0] = 1; ival[1] = components; ival[2] = 1;
+    rvr[0] = vr_of("sea.Hs"); rvr[1] = vr_of("sea.Tp"); rvr[2] = vr_of("sea.direction");
+    rval[0] = 4.0; rval[1] = 10.0; rval[2] = 150.0;
+    fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0);
+    fmi2EnterInitializationMode(c);
+    fmi2SetInteger(c, ivr, 3, ival);
+    fmi2SetReal(c, rvr, 3, rval);
+    if (fmi2ExitInitializationMode(c) != fmi2OK) { fprintf(stderr, "%s\n", last_message); return 2; }
+    return timed_steps(c, (long)floor(stop / step + 0.5), step);
+}
+
 static int bench_regular(double stop, double step, double amp, double omega, double heading)
 {
-    fmi2Component c = start("bench", amp, omega, heading);
-    fmi2ValueReference heave = vr_of("motion.heave");
-    fmi2Real y = 0.0, sum2 = 0.0;
-    unsigned long long hash = 14695981039346656037ULL;
-    clock_t t0 = clock();
-    long i, n = (long)floor(stop / step + 0.5);
-    for (i = 0; i < n; i++) {
-        if (fmi2DoStep(c, (double)i * step, step, fmi2True) != fmi2OK) return 2;
-        fmi2GetReal(c, &heave, 1, &y);
-        sum2 += y * y;
-        hash = fnv1a(hash, y);
-    }
-    printf("wall_s %.6f steps %ld trace_fnv %016llx heave_rms %.17g\n",
-           (double)(clock() - t0) / CLOCKS_PER_SEC, n, hash, sqrt(sum2 / (double)n));
-    fmi2FreeInstance(c);
-    return 0;
+    return timed_steps(start("bench", amp, omega, heading), (long)floor(stop / step + 0.5), step);
 }
 
 int main(int argc, char **argv)
