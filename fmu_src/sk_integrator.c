@@ -48,6 +48,10 @@ int sk_sdirk_init(sk_sdirk *s, int n)
     s->newton_fast = 4;
     s->rtol = 1e-12;
     s->naffine = -1;
+    /* 20 steps = 1 s at the 0.05 s step of the benchmarks: a fraction of any wave period
+     * (>= 3 s), over which the nonlinear model's Jacobian (wetted hull) changes by a small
+     * part; a Jacobian costs ~9 rhs there, so this adds ~0.45 rhs per step to the 2 */
+    s->w_max_age = 20;
     s->J = calloc(nn * nn, sizeof(double));
     s->M = calloc(nn * nn, sizeof(double));
     s->k1 = calloc(nn, sizeof(double));
@@ -85,7 +89,7 @@ void sk_sdirk_free(sk_sdirk *s)
     s->lu_valid = 0;
 }
 
-void sk_sdirk_invalidate(sk_sdirk *s) { s->lu_valid = 0; s->lu_exact = 0; }
+void sk_sdirk_invalidate(sk_sdirk *s) { s->lu_valid = 0; s->lu_exact = 0; s->w_valid = 0; }
 
 void sk_sdirk_set_affine(sk_sdirk *s, int nzero, const int *zero, const double *p)
 {
@@ -349,6 +353,55 @@ int sk_sdirk_step(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, double t
     rc = solve_stage(s, rhs, jac, ctx, t + h, gh, s->z, s->k2, &fresh);
     if (rc) { s->refresh = 1; return rc; }
     memcpy(x, s->Y, (size_t)n * sizeof(double));
+    s->n_steps++;
+    return 0;
+}
+
+/* ---- ROS2 (see sk_integrator.h) ------------------------------------------------------ */
+
+#define SK_ROS2_GAMMA 1.70710678118654752440   /* 1 + 1/sqrt(2) */
+
+/* out := (I - gh W)^{-1} b with the present factors (out may not alias b) */
+static void solve_into(sk_sdirk *s, const double *b, double *out)
+{
+    int n = s->n, k;
+    for (k = 0; k < n; k++) s->c[k] = b[s->gather[k]];
+    solve_gathered(s, s->c);
+    for (k = 0; k < n; k++) out[s->ord[k]] = s->c[k];
+}
+
+int sk_ros2_step(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, double t, double h,
+                 double t_end, double *x)
+{
+    int n = s->n, i;
+    double gh = SK_ROS2_GAMMA * h, *k1 = s->k1, *k2 = s->k2, *f = s->r, *Y = s->Y;
+    double chk = 0.0;
+    if (n == 0) return 0;
+    if (!s->w_valid || s->w_age >= s->w_max_age) {     /* W = J(t, x) */
+        s->lu_valid = 0;
+        s->w_valid = 0;
+        if (jac(ctx, t, x, s->J)) return 2;
+        s->n_jac++;
+        s->w_valid = 1;
+        s->w_age = 0;
+    }
+    if (!s->lu_valid || s->lu_gh != gh)                 /* I - gamma h W, same W */
+        if (factorise(s, gh)) return 3;
+    if (rhs(ctx, t, x, f)) return 2;
+    s->n_rhs++;
+    solve_into(s, f, k1);
+    for (i = 0; i < n; i++) Y[i] = x[i] + h * k1[i];
+    if (rhs(ctx, t_end, Y, f)) return 2;
+    s->n_rhs++;
+    for (i = 0; i < n; i++) f[i] -= 2.0 * k1[i];
+    solve_into(s, f, k2);
+    for (i = 0; i < n; i++) {
+        Y[i] = x[i] + 1.5 * h * k1[i] + 0.5 * h * k2[i];
+        chk += Y[i] * 0.0;               /* stays 0 unless some Y is Inf or NaN */
+    }
+    if (chk != 0.0) return 4;
+    memcpy(x, Y, (size_t)n * sizeof(double));
+    s->w_age++;
     s->n_steps++;
     return 0;
 }

@@ -1,4 +1,6 @@
-/* sk_integrator.h -- the FMU's internal integrator: 2-stage SDIRK, gamma = 1 - 1/sqrt(2)
+/* sk_integrator.h -- the FMU's internal integrators (per model, sk_model.integrator): ROS2,
+ * a linearly implicit W-method for models with an expensive right-hand side (sk_ros2_step,
+ * below), and this default: 2-stage SDIRK, gamma = 1 - 1/sqrt(2)
  * (L-stable, stiffly accurate, order 2), simplified Newton iterations on the Jacobian of the
  * right-hand side.  The Newton matrix I - gamma h J is factorised (LU with threshold partial
  * pivoting, after a sparsity-preserving symmetric ordering) and its factors are kept in
@@ -39,11 +41,15 @@ typedef struct {
     const double *affine_p;
     int lu_exact;               /* the factors are the exact Newton matrix of this step */
     long n_exact;               /* statistics: stages solved by that one iteration */
+    /* ROS2 (sk_ros2_step) shares this struct, its factors and statistics: J holds its W */
+    int w_valid;                /* W = J valid (cleared by sk_sdirk_invalidate) */
+    int w_max_age;              /* W is re-evaluated after this many steps (default 20) */
+    int w_age;                  /* steps taken with the present W */
 } sk_sdirk;
 
 int sk_sdirk_init(sk_sdirk *s, int n);   /* 0 on success, -1 if out of memory */
 void sk_sdirk_free(sk_sdirk *s);
-/* Forget the factors: the next step evaluates the Jacobian and factorises again (call when
+/* Forget the factors (and ROS2's W): the next step evaluates the Jacobian and factorises again (call when
  * parameters, inputs the Jacobian depends on, or the state history change). */
 void sk_sdirk_invalidate(sk_sdirk *s);
 
@@ -65,6 +71,23 @@ int sk_sdirk_step(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, double t
  * ts[1] = t + h), and the nominal interval between them, (1 - gamma) h. */
 void sk_sdirk_stage_times(double t, double h, double ts[2]);
 double sk_sdirk_stage_interval(double h);
+
+/* ROS2, the linearly implicit W-method of Verwer, Spee, Blom & Hundsdorfer (1999, SIAM J.
+ * Sci. Comput. 20), gamma = 1 + 1/sqrt(2):
+ *     (I - gamma h W) k1 = f(t, x)
+ *     (I - gamma h W) k2 = f(t_end, x + h k1) - 2 k1
+ *     x <- x + 1.5 h k1 + 0.5 h k2
+ * t_end = t + h up to rounding (the caller's grid time: the next step's first stage is then
+ * at the same time, bit for bit, and the model's time-dependent inputs cached there are
+ * reused).  Two evaluations of f per step, no iteration.  Order 2 for any matrix W (time is
+ * treated as a state whose row and column W leaves out), L-stable for W the exact Jacobian.
+ * W = J(t_k, x_k) at the start of an earlier step k, evaluated at the first step, after
+ * sk_sdirk_invalidate, and when w_max_age steps old; the factors of I - gamma h W (the same
+ * sparse LU as SDIRK2's) are refreshed with it and when h changes.  Returns 0 on success
+ * (x advanced), 2 if the rhs or Jacobian failed, 3 if I - gamma h W is singular, 4 if the
+ * model gave NaN or Inf (x unchanged but for 0). */
+int sk_ros2_step(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, double t, double h,
+                 double t_end, double *x);
 
 /* LU with partial pivoting of the row-major n x n matrix A, in place; -1 if singular. */
 int sk_lu_factor(int n, double *A, int *piv);

@@ -1,0 +1,320 @@
+"""ROS2, the linearly implicit W-method of the FMU (fmu_src/sk_integrator.c, sk_ros2_step) and of
+the Python simulator (seakeep_model.motion.timedomain, method "ros2", `ros2_steps`): order 2
+with the exact Jacobian and with a wrong W (the W-method property), L-stable with the exact W,
+the C and the Python steps equal to rounding, and the nonlinear FMU built with
+model.info["integrator"] = "ros2": equal to the Python ROS2, within the O(h^2) difference of
+SDIRK2, two right-hand sides per step.
+
+The test problem (manufactured, nonlinear and non-autonomous), exact solution
+y = (cos t, sin t, 1 + 0.5 sin 2t) from (1, 0, 1):
+    y1' = -y2 (y1^2 + y2^2),  y2' = y1 (y1^2 + y2^2),  y3' = -y3^2 + g(t)^2 + g'(t).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+from nonlinear_helpers import shallow_wigley
+
+from seakeep_model.errors import SeakeepError
+from seakeep_model.motion.timedomain import (
+    ROS2_GAMMA,
+    model_integrator,
+    regular_wave,
+    ros2_steps,
+    simulate,
+)
+
+FMU_SRC = Path(__file__).resolve().parents[1] / "fmu_src"
+T_END = 2.0
+
+HARNESS = r"""
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "sk_integrator.h"
+
+/* problem 0: the module's test problem (n = 3); 1: y' = LAMBDA y (n = 1), LAMBDA h = -1e4 */
+static int problem, wmode;
+static double LAMBDA;
+
+static int rhs(void *ctx, double t, const double *y, double *f)
+{
+    (void)ctx;
+    if (problem == 1) { f[0] = LAMBDA * y[0]; return 0; }
+    {
+        double r2 = y[0] * y[0] + y[1] * y[1], g = 1.0 + 0.5 * sin(2.0 * t);
+        f[0] = -y[1] * r2;
+        f[1] = y[0] * r2;
+        f[2] = -y[2] * y[2] + g * g + cos(2.0 * t);
+    }
+    return 0;
+}
+
+/* wmode 0: the exact Jacobian; 1: zero */
+static int jac(void *ctx, double t, const double *y, double *J)
+{
+    (void)ctx; (void)t;
+    if (problem == 1) { J[0] = wmode ? 0.0 : LAMBDA; return 0; }
+    memset(J, 0, 9 * sizeof(double));
+    if (wmode) return 0;
+    J[0] = -2.0 * y[0] * y[1];  J[1] = -(y[0] * y[0] + 3.0 * y[1] * y[1]);
+    J[3] = 3.0 * y[0] * y[0] + y[1] * y[1];  J[4] = 2.0 * y[0] * y[1];
+    J[8] = -2.0 * y[2];
+    return 0;
+}
+
+/* usage: harness PROBLEM WMODE MAXAGE H STEPS [INVALIDATE_EVERY [HALF_H_EVERY]]
+ * prints the final state, then the statistics steps rhs jac lu */
+int main(int argc, char **argv)
+{
+    sk_sdirk s;
+    double y[3] = {1.0, 0.0, 1.0}, t = 0.0, h;
+    int n, steps, i, inv = 0, alt = 0, rc;
+    if (argc < 6) return 2;
+    problem = atoi(argv[1]); wmode = atoi(argv[2]);
+    h = atof(argv[4]); steps = atoi(argv[5]);
+    if (argc > 6) inv = atoi(argv[6]);
+    if (argc > 7) alt = atoi(argv[7]);
+    LAMBDA = -1e4 / h;
+    n = problem == 1 ? 1 : 3;
+    if (sk_sdirk_init(&s, n)) return 2;
+    s.w_max_age = atoi(argv[3]);
+    for (i = 0; i < steps; i++) {
+        double hi = (alt && (i / alt) % 2) ? 0.5 * h : h;
+        if (inv && i % inv == inv - 1) sk_sdirk_invalidate(&s);
+        rc = sk_ros2_step(&s, rhs, jac, NULL, t, hi, t + hi, y);
+        if (rc) { printf("rc %d\n", rc); return 3; }
+        t += hi;
+    }
+    for (i = 0; i < n; i++) printf("%.17g ", y[i]);
+    printf("%ld %ld %ld %ld\n", s.n_steps, s.n_rhs, s.n_jac, s.n_lu);
+    sk_sdirk_free(&s);
+    return 0;
+}
+"""
+
+
+def exact(t: float) -> np.ndarray:
+    return np.array([math.cos(t), math.sin(t), 1.0 + 0.5 * math.sin(2.0 * t)])
+
+
+def f_problem(t: float, y: np.ndarray) -> np.ndarray:
+    r2 = y[0] ** 2 + y[1] ** 2
+    g = 1.0 + 0.5 * math.sin(2.0 * t)
+    return np.array([-y[1] * r2, y[0] * r2, -y[2] * y[2] + g * g + math.cos(2.0 * t)])
+
+
+def jac_problem(y: np.ndarray) -> np.ndarray:
+    return np.array([[-2.0 * y[0] * y[1], -(y[0] ** 2 + 3.0 * y[1] ** 2), 0.0],
+                     [3.0 * y[0] ** 2 + y[1] ** 2, 2.0 * y[0] * y[1], 0.0],
+                     [0.0, 0.0, -2.0 * y[2]]])
+
+
+def python_ros2(h: float, w: str = "exact", max_age: int = 20) -> np.ndarray:
+    """The final state at T_END with W exact (refreshed every max_age steps), zero, or the
+    Jacobian at t = 0 for the whole run ("stale")."""
+    n = round(T_END / h)
+    times = np.arange(n + 1) * h
+    y0 = np.array([1.0, 0.0, 1.0])
+    jacs = {"exact": lambda _k, y: jac_problem(y), "zero": lambda _k, y: np.zeros((3, 3)),
+            "stale": lambda _k, _y: jac_problem(y0)}
+    return ros2_steps(lambda _k, t, y: f_problem(t, y), jacs[w], y0, times,
+                      w_max_age=max_age if w != "stale" else 10**9)[-1]
+
+
+@pytest.fixture(scope="module")
+def harness(tmp_path_factory):
+    if shutil.which("gcc") is None:
+        pytest.skip("needs gcc")
+    d = tmp_path_factory.mktemp("ros2")
+    (d / "harness.c").write_text(HARNESS)
+    exe = d / "harness"
+    res = subprocess.run(["gcc", "-std=c99", "-O1", "-Wall", "-Wextra", "-Werror", "-g",
+                          "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
+                          "-I", str(FMU_SRC), str(d / "harness.c"),
+                          str(FMU_SRC / "sk_integrator.c"), "-o", str(exe), "-lm"],
+                         capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+
+    def run(problem: int, wmode: int, max_age: int, h: float, steps: int, *extra: int):
+        out = subprocess.run([str(exe), str(problem), str(wmode), str(max_age), repr(h),
+                              str(steps), *map(str, extra)],
+                             capture_output=True, text=True, timeout=60)
+        assert out.returncode == 0, out.stdout + out.stderr
+        w = out.stdout.split()
+        n = 1 if problem == 1 else 3
+        return np.array([float(v) for v in w[:n]]), dict(zip(
+            ("steps", "rhs", "jac", "lu"), (int(v) for v in w[n:]), strict=True))
+
+    return run
+
+
+# ---- order, L-stability, C = Python ------------------------------------------------------
+
+STEPS = (0.01, 0.005, 0.0025)
+
+
+@pytest.mark.parametrize("w", ["exact", "zero", "stale"])
+def test_order_two_for_the_exact_and_for_a_wrong_W(w):
+    """The global error at t = 2 s falls by ~4 per halving of h with the exact Jacobian AND
+    with W = 0 (then ROS2 is Heun's explicit method) or the Jacobian of t = 0 kept for the
+    whole run: order 2 does not depend on W. Measured ratios 3.67-4.01 on these steps (the
+    O(h^3) term makes them 4 (1 + O(h))); [3.5, 4.5] separates order 2 from 1 (ratio 2) and 3
+    (ratio 8)."""
+    err = [np.max(np.abs(python_ros2(h, w) - exact(T_END))) for h in STEPS]
+    ratios = [err[i] / err[i + 1] for i in range(len(err) - 1)]
+    assert all(3.5 < r < 4.5 for r in ratios), (err, ratios)
+    # and the error is that of the method, not rounding (1e-5 at h = 0.0025, >> 1e-15)
+    assert err[-1] > 1e-7
+
+
+def test_l_stable_with_the_exact_W_not_with_a_wrong_one():
+    """y' = lambda y, lambda h = -1e4, one step: with the exact W the result is
+    R(z) y0, R the stability function of ROS2 at z = lambda h: |R| ~ 8e-5, damped (R(-inf) =
+    0: L-stable; the trapezoidal rule would give R ~ -1, ringing). With W = 0 the method is
+    explicit and blows up (R = 1 + z + z^2/2 = 5e7)."""
+    h, z = 1.0, -1e4
+    lam = z / h
+    d = 1.0 - ROS2_GAMMA * z
+    r_exact = 1.0 + 1.5 * z / d + 0.5 * z * (1.0 + (z - 2.0) / d) / d
+    y_exact = ros2_steps(lambda _k, _t, y: lam * y, lambda _k, _y: np.array([[lam]]),
+                         np.array([1.0]), np.array([0.0, h]))[-1, 0]
+    y_zero = ros2_steps(lambda _k, _t, y: lam * y, lambda _k, _y: np.zeros((1, 1)),
+                        np.array([1.0]), np.array([0.0, h]))[-1, 0]
+    assert y_exact == pytest.approx(r_exact, rel=1e-10)   # rounding of 1 - 1.5/g - ... ~ 1e-12
+    assert 0.0 < y_exact < 1e-4                            # damped 10^4 in one step, no sign flip
+    assert y_zero == pytest.approx(1.0 + z + z * z / 2.0, rel=1e-12)
+
+
+def test_c_step_equals_the_python_step_and_l_stability_in_c(harness):
+    """The C sk_ros2_step and timedomain.ros2_steps on the same problem, W exact and refreshed
+    every 20 steps, h = 0.01, 200 steps: equal to 1e-13 (the same operations in the same
+    order; they differ only in the LU's rounding, ~1e-16 per step, over 200 steps). And the
+    stiff decay in C as in Python."""
+    y_c, st = harness(0, 0, 20, 0.01, 200)
+    y_py = python_ros2(0.01)
+    assert np.max(np.abs(y_c - y_py)) < 1e-13
+    assert st == {"steps": 200, "rhs": 400, "jac": 10, "lu": 10}   # 2 rhs/step, W every 20
+    y_c, _ = harness(0, 1, 20, 0.01, 200)       # W = 0
+    assert np.max(np.abs(y_c - python_ros2(0.01, "zero"))) < 1e-13
+    y1, _ = harness(1, 0, 20, 1.0, 1)
+    assert 0.0 < y1[0] < 1e-4
+    y1, _ = harness(1, 1, 20, 1.0, 1)
+    assert y1[0] > 1e7
+
+
+def test_w_policy_in_c(harness):
+    """W is evaluated at the first step, every w_max_age steps and after sk_sdirk_invalidate;
+    a change of h refactorises I - gamma h W with the same W (no new Jacobian)."""
+    _, st = harness(0, 0, 20, 0.01, 200, 30)   # invalidated before steps 29, 59, ..., 179
+    # a new W before steps 0, 20, 29, 49, 59, 79, 89, 109, 119, 139, 149, 169, 179, 199
+    assert st["jac"] == st["lu"] == 14
+    _, st = harness(0, 0, 1000, 0.01, 200, 0, 25)     # h, h/2 alternating every 25 steps
+    assert st["jac"] == 1 and st["lu"] == 8           # 7 changes of h: factorised again
+    assert st["rhs"] == 400
+
+
+# ---- model.info["integrator"] -------------------------------------------------------------
+
+def test_model_integrator_default_and_bad_value():
+    class M:
+        info: dict = {}
+
+    m = M()
+    assert model_integrator(m) == "sdirk2"
+    m.info = {"integrator": "ros2"}
+    assert model_integrator(m) == "ros2"
+    m.info = {"integrator": "rk4"}
+    with pytest.raises(SeakeepError, match="'rk4'"):
+        model_integrator(m)
+
+
+# ---- the nonlinear FMU ----------------------------------------------------------------------
+
+A, OMEGA, SPEED, DT, T_SIM = 1.0, 0.75, 5.0, 0.05, 40.0
+
+
+@pytest.fixture(scope="module")
+def nonlinear(tmp_path_factory):
+    """The nonlinear model of the 11-station shallow Wigley (tests/nonlinear_helpers.py) with
+    info["integrator"] = "ros2", and its FMU (FMI 2; builds in ~50 s)."""
+    from build_fmu import build_fmu
+    from seakeep_model.hull import loads_hull
+    from seakeep_model.motion.nonlinear import NonlinearOptions, build_nonlinear_model
+
+    nl = build_nonlinear_model(loads_hull(shallow_wigley(11)),
+                               NonlinearOptions(sections_method="lewis", n_coarse=10))
+    model = dataclasses.replace(nl.model, info={**nl.model.info, "integrator": "ros2"})
+    path = build_fmu(model, tmp_path_factory.mktemp("ros2fmu") / "nl.fmu", 2,
+                     osp_beside=False)
+    return model, str(path)
+
+
+def _run_fmu(path: str, max_step: float = DT):
+    from fmpy import simulate_fmu
+
+    messages: list[str] = []
+
+    def logger(_env, _name, _status, _category, message):
+        messages.append(message.decode())
+
+    r = simulate_fmu(path, stop_time=T_SIM, output_interval=DT, debug_logging=True,
+                     logger=logger,
+                     start_values={"wave.amplitude": A, "wave.omega": OMEGA,
+                                   "wave.heading": 180.0, "ship.speed": SPEED,
+                                   "solver.max_step": max_step},
+                     output=["motion.heave", "motion.pitch"])
+    stats = [m for m in messages if m.startswith("integrator ")]
+    assert len(stats) == 1, messages[-5:]
+    w = re.findall(r"(\d+) (steps|right-hand sides|Jacobians|factorisations|wave fills)",
+                   stats[0])
+    return r, stats[0], {k: int(v) for v, k in w}
+
+
+def test_nonlinear_fmu_ros2_equals_python_and_counts(nonlinear):
+    """In a regular head wave (1 m, 0.75 rad/s, lambda = 110 m ~ L) at 5 m/s for 40 s:
+    (1) the FMU's ROS2 and the Python simulator's "ros2" (the model's default now) agree to
+    1e-12 m (same equations, same W policy, the same arithmetic; the C and Python station
+    seas and the LUs differ by rounding, ~1e-15 of the 0.5 m heave per step);
+    (2) 2 right-hand sides per step exactly, a Jacobian every 20 steps, and one wave fill per
+    step (the fill at t_n + h is the next step's first stage, kept by time);
+    (3) SDIRK2 (Python) differs by the O(h^2) error of the two second-order schemes: their
+    error constants differ, the estimate is (w_e h)^2 / 12 ~ 2e-3 relative to the heave
+    amplitude at w_e h = 0.16 (both schemes' phase errors are of that order); asserted
+    between 1e-5 and 1e-2 of the amplitude, and 4x smaller at half the step."""
+    model, path = nonlinear
+    assert model_integrator(model) == "ros2"
+    r, text, st = _run_fmu(path)
+    assert text.startswith("integrator ROS2")
+    n = round(T_SIM / DT)
+    assert st["steps"] == n and st["right-hand sides"] == 2 * n
+    assert st["Jacobians"] == n // 20
+    # one fill per step (the stage at t_n + h) and the start's: the t_n stage and the
+    # outputs at t_n + h reuse the fill of the same time
+    assert st["wave fills"] <= n + 2, st
+    waves = regular_wave(A, OMEGA, 180.0)
+    ds = simulate(model, T_SIM, DT, waves=waves, speed=SPEED)
+    assert ds.attrs["method"] == "ros2"
+    heave = ds["motion.heave"].values
+    amp = np.max(np.abs(heave))
+    assert amp > 0.1    # a real response (the wave is 1 m)
+    np.testing.assert_allclose(r["motion.heave"], heave, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(r["motion.pitch"], ds["motion.pitch"].values, rtol=0,
+                               atol=1e-13)
+    diff = np.max(np.abs(simulate(model, T_SIM, DT, waves=waves, speed=SPEED,
+                                  method="sdirk2")["motion.heave"].values - heave))
+    assert 1e-5 * amp < diff < 1e-2 * amp, diff / amp
+    half = simulate(model, T_SIM, DT / 2, waves=waves, speed=SPEED)["motion.heave"].values
+    half_s = simulate(model, T_SIM, DT / 2, waves=waves, speed=SPEED,
+                      method="sdirk2")["motion.heave"].values
+    ratio = diff / np.max(np.abs(half - half_s))
+    assert 3.0 < ratio < 5.0, ratio    # O(h^2): 4, within the O(h^3) term
