@@ -16,9 +16,12 @@ takes 10-20 minutes on a loaded 2-core machine).
 
 Measured (2026-12-14, this 2-core machine shared with other jobs): 40 strips: nonlinear
 27 x real time (1.85 ms per step; generated C 30 MB, compiled at -O1 in ~15 min), linear
-17 100 x, ratio 635; one station-sea fill 26 us (3 % of the step: the model's CasADi code,
-not the wave runtime, is the cost); heave RMS 0.626 m nonlinear, 0.628 m linear. 11 strips:
-182 x (275 us per step), fill 5.9 us (4 %). Goal 2000 x: not met.
+17 100 x, ratio 635; one station-sea fill 26 us then (3 % of the step: the model's CasADi
+code, not the wave runtime, is the cost); heave RMS 0.626 m nonlinear, 0.628 m linear.
+11 strips: 182 x (275 us per step), fill 5.9 us then (4 %). Goal 2000 x: not met.
+Fill since the SSE2 station sums (2026-12-14, fill harness alone, old and new alternately):
+40 strips 7.5 us (old 17.9 us in the same run: 2.4 x faster), 11 strips 2.5 us (old 5.3 us:
+2.2 x); the same values bit for bit.
 
     .venv/bin/python bench/bench_nonlinear.py [--quick] [--json]
 """

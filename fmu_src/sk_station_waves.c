@@ -7,42 +7,56 @@
  *     a cos(phi_ij) = ac cos(psi) + as sin(psi),   a sin(phi_ij) = as cos(psi) - ac sin(psi).
  * Each quantity is a sum over j of a per-component coefficient times one of the two: the
  * "cos" ones (slope_rate; per basis zeta, vx, vz_rate) and the "sin" ones (slope, zeta_rate;
- * per basis vz, vx_rate).  The coefficients depend on the speed through w_e = w - kc U and are
- * recomputed when it changes. */
+ * per basis vz, vx_rate).  The coefficients (the Lagrange weights folded in) depend on the
+ * speed through w_e = w - kc U and are recomputed, with sum a^2 |w_e|, when it changes.
+ *
+ * The sums are a matrix product (stations x components) x (components x 3 + 5 M), bound by
+ * the multiply-adds.  They run two stations at a time, one per lane of an SSE2 register: the
+ * tables are stored by station pairs (ac, as of stations 2p and 2p + 1 side by side, the
+ * odd last station paired with zeros) and the coefficients and phasors duplicated in both
+ * lanes, so each lane does the scalar operations of its station in the order of j (no
+ * horizontal sums).  The scalar fallback (compilers without SSE2) runs the same loops lane by
+ * lane: the same values bit for bit (tests/test_station_waves_fast_path.py), and the same
+ * operations in the same order as the straightforward per-station loop.
+ */
 #include "sk_station_waves.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
-#include "sk_excitation.h"   /* sk_sincos */
+#include "sk_excitation.h"   /* sk_sincos_n */
 
 #define NQC(nb) (1 + 3 * (nb))   /* cos-type quantities per station */
 #define NQS(nb) (2 + 2 * (nb))   /* sin-type quantities per station */
 #define DEGENERATE 1e-9
 
 struct sk_station_waves {
-    int n, ns, nb;
+    int n, ns, nb, npair;
+    void *mem;            /* the one allocation of the arrays below (16-byte aligned) */
     double *key;          /* (5 n + ns) copy of the components and the stations */
     double *kappa;        /* (nb) basis wave numbers */
     double *weight;       /* (nb, n) Lagrange weights */
-    double *ac, *as;      /* (ns, n) a cos / a sin of kc x_i */
     double *kc, *cmu;     /* (n) k cos mu, cos mu */
-    double *coef_c;       /* (n, NQC) coefficients of a cos(phi) at coef_speed */
-    double *coef_s;       /* (n, NQS) coefficients of a sin(phi) */
-    double *cps, *sps;    /* (n) cos, sin of psi_j: scratch */
+    double *acp, *asp;    /* (npair, n, 2) a cos / a sin of kc x_i, stations 2p, 2p + 1 */
+    double *coef_c;       /* (NQC, n, 2) coefficients of a cos(phi) at coef_speed, twice */
+    double *coef_s;       /* (NQS, n, 2) coefficients of a sin(phi), twice */
+    double *psi, *cps, *sps;   /* (n) psi_j, its cos and sin: scratch */
+    double *cpd, *spd;    /* (n, 2) cos, sin of psi_j, twice: scratch */
+    double *pc, *ps;      /* (n, 2) a cos / a sin of phi of one station pair: scratch */
     double energy, energy_omega, coef_speed;
     int coef_valid;
 };
 
 void sk_station_waves_free(sk_station_waves **sw)
 {
-    sk_station_waves *s;
     if (!sw || !*sw) return;
-    s = *sw;
-    free(s->key); free(s->kappa); free(s->weight); free(s->ac); free(s->as); free(s->kc);
-    free(s->cmu); free(s->coef_c); free(s->coef_s); free(s->cps); free(s->sps);
-    free(s);
+    free((*sw)->mem);
+    free(*sw);
     *sw = NULL;
 }
 
@@ -90,6 +104,40 @@ static void basis(sk_station_waves *s, const double *k)
         }
 }
 
+/* carve the arrays out of one 16-byte aligned allocation (each a multiple of 2 doubles) */
+static int allocate(sk_station_waves *s)
+{
+    size_t nn = (size_t)(s->n > 0 ? s->n : 1), nb = (size_t)s->nb, np = (size_t)s->npair;
+    size_t ns = (size_t)(s->ns > 0 ? s->ns : 1);
+    size_t len[15], total = 0, i;
+    double **dst[15], *p;
+    len[0] = 5 * nn + ns;      dst[0] = &s->key;
+    len[1] = nb;               dst[1] = &s->kappa;
+    len[2] = nb * nn;          dst[2] = &s->weight;
+    len[3] = nn;               dst[3] = &s->kc;
+    len[4] = nn;               dst[4] = &s->cmu;
+    len[5] = 2 * np * nn;      dst[5] = &s->acp;
+    len[6] = 2 * np * nn;      dst[6] = &s->asp;
+    len[7] = 2 * (size_t)NQC(s->nb) * nn;   dst[7] = &s->coef_c;
+    len[8] = 2 * (size_t)NQS(s->nb) * nn;   dst[8] = &s->coef_s;
+    len[9] = nn;               dst[9] = &s->psi;
+    len[10] = nn;              dst[10] = &s->cps;
+    len[11] = nn;              dst[11] = &s->sps;
+    len[12] = 2 * nn;          dst[12] = &s->cpd;
+    len[13] = 2 * nn;          dst[13] = &s->spd;
+    len[14] = 4 * nn;          dst[14] = &s->pc;   /* pc, then ps */
+    for (i = 0; i < 15; i++) total += (len[i] + 1) / 2 * 2;
+    s->mem = calloc(total + 2, sizeof(double));
+    if (!s->mem) return -1;
+    p = (double *)(((uintptr_t)s->mem + 15) & ~(uintptr_t)15);
+    for (i = 0; i < 15; i++) {
+        *dst[i] = p;
+        p += (len[i] + 1) / 2 * 2;
+    }
+    s->ps = s->pc + 2 * nn;
+    return 0;
+}
+
 int sk_station_waves_setup(sk_station_waves **sw, int n, const double *amp,
                            const double *omega, const double *heading_deg,
                            const double *phase, const double *k, int ns, const double *x,
@@ -97,7 +145,7 @@ int sk_station_waves_setup(sk_station_waves **sw, int n, const double *amp,
 {
     const double *comp[5];
     sk_station_waves *s;
-    size_t nn, nsz, i, j;
+    size_t nn, i, j;
     int c;
     comp[0] = amp; comp[1] = omega; comp[2] = heading_deg; comp[3] = phase; comp[4] = k;
     if (!sw || n < 0 || ns < 0 || nb < 1 || nb > SK_SW_MAX_BASIS) return -1;
@@ -106,38 +154,26 @@ int sk_station_waves_setup(sk_station_waves **sw, int n, const double *amp,
     s = calloc(1, sizeof *s);
     if (!s) return -1;
     *sw = s;
-    s->n = n; s->ns = ns; s->nb = nb;
-    nn = (size_t)(n > 0 ? n : 1);
-    nsz = (size_t)(ns > 0 ? ns : 1);
-    s->key = calloc(5 * nn + nsz, sizeof(double));
-    s->kappa = calloc((size_t)nb, sizeof(double));
-    s->weight = calloc((size_t)nb * nn, sizeof(double));
-    s->ac = calloc(nsz * nn, sizeof(double));
-    s->as = calloc(nsz * nn, sizeof(double));
-    s->kc = calloc(nn, sizeof(double));
-    s->cmu = calloc(nn, sizeof(double));
-    s->coef_c = calloc(nn * (size_t)NQC(nb), sizeof(double));
-    s->coef_s = calloc(nn * (size_t)NQS(nb), sizeof(double));
-    s->cps = calloc(nn, sizeof(double));
-    s->sps = calloc(nn, sizeof(double));
-    if (!s->key || !s->kappa || !s->weight || !s->ac || !s->as || !s->kc || !s->cmu
-        || !s->coef_c || !s->coef_s || !s->cps || !s->sps) {
+    s->n = n; s->ns = ns; s->nb = nb; s->npair = (ns + 1) / 2;
+    if (allocate(s)) {
         sk_station_waves_free(sw);
         return -1;
     }
+    nn = (size_t)n;
     for (c = 0; c < 5; c++)
-        if (n > 0) memcpy(s->key + (size_t)c * (size_t)n, comp[c], (size_t)n * sizeof(double));
-    if (ns > 0) memcpy(s->key + 5 * (size_t)n, x, (size_t)ns * sizeof(double));
+        if (n > 0) memcpy(s->key + (size_t)c * nn, comp[c], nn * sizeof(double));
+    if (ns > 0) memcpy(s->key + 5 * nn, x, (size_t)ns * sizeof(double));
     s->energy = 0.0;
-    for (j = 0; j < (size_t)n; j++) {
+    for (j = 0; j < nn; j++) {
         double mu = heading_deg[j] * (3.14159265358979323846 / 180.0);
         s->cmu[j] = cos(mu);
         s->kc[j] = k[j] * s->cmu[j];
         s->energy += amp[j] * amp[j];
-        for (i = 0; i < (size_t)ns; i++) {
+        for (i = 0; i < (size_t)ns; i++) {   /* (pair i / 2, component j, lane i % 2) */
             double ph = s->kc[j] * x[i];
-            s->ac[i * nn + j] = amp[j] * cos(ph);
-            s->as[i * nn + j] = amp[j] * sin(ph);
+            size_t at = ((i / 2) * nn + j) * 2 + i % 2;
+            s->acp[at] = amp[j] * cos(ph);
+            s->asp[at] = amp[j] * sin(ph);
         }
     }
     basis(s, k);
@@ -146,104 +182,188 @@ int sk_station_waves_setup(sk_station_waves **sw, int n, const double *amp,
 }
 
 /* the per-component coefficients at speed U (cos-type: slope_rate, then per basis zeta, vx,
- * vz_rate; sin-type: slope, zeta_rate, then per basis vz, vx_rate) */
-static void coefficients(sk_station_waves *s, const double *omega, double speed)
+ * vz_rate; sin-type: slope, zeta_rate, then per basis vz, vx_rate), each stored twice (both
+ * lanes), and sum a^2 |w_e| */
+static void coefficients(sk_station_waves *s, double speed)
 {
     int n = s->n, nb = s->nb, m, j;
+    const double *amp = s->key, *omega = s->key + (size_t)n;
+    size_t nn = (size_t)n;
+    double eo = 0.0;
+#define CC(q) s->coef_c[((size_t)(q) * nn + (size_t)j) * 2]
+#define CS(q) s->coef_s[((size_t)(q) * nn + (size_t)j) * 2]
     for (j = 0; j < n; j++) {
         double w = omega[j], kc = s->kc[j], we = w - kc * speed;
-        double *cc = s->coef_c + (size_t)j * (size_t)NQC(nb);
-        double *cs = s->coef_s + (size_t)j * (size_t)NQS(nb);
-        cc[0] = kc * we;
-        cs[0] = -kc;
-        cs[1] = we;
+        eo += amp[j] * amp[j] * fabs(we);
+        CC(0) = kc * we;
+        CS(0) = -kc;
+        CS(1) = we;
         for (m = 0; m < nb; m++) {
-            double wm = s->weight[(size_t)m * (size_t)n + (size_t)j];
-            cc[1 + 3 * m] = wm;
-            cc[2 + 3 * m] = wm * w * s->cmu[j];
-            cc[3 + 3 * m] = -(wm * w * we);
-            cs[2 + 2 * m] = wm * w;
-            cs[3 + 2 * m] = wm * w * s->cmu[j] * we;
+            double wm = s->weight[(size_t)m * nn + (size_t)j];
+            CC(1 + 3 * m) = wm;
+            CC(2 + 3 * m) = wm * w * s->cmu[j];
+            CC(3 + 3 * m) = -(wm * w * we);
+            CS(2 + 2 * m) = wm * w;
+            CS(3 + 2 * m) = wm * w * s->cmu[j] * we;
         }
     }
+#undef CC
+#undef CS
+    for (j = 0; j < 2 * NQC(nb) * n; j += 2) s->coef_c[j + 1] = s->coef_c[j];
+    for (j = 0; j < 2 * NQS(nb) * n; j += 2) s->coef_s[j + 1] = s->coef_s[j];
+    s->energy_omega = eo;
     s->coef_speed = speed;
     s->coef_valid = 1;
 }
 
-/* the sums of one station: accc[q] = sum_j coef_c[j][q] a cos(phi_ij), accs likewise */
-static void accumulate(int n, int nqc, int nqs, const double *ac, const double *as,
-                       const double *cps, const double *sps, const double *coef_c,
-                       const double *coef_s, double *accc, double *accs)
+/* acc[2 r + l] = sum_j c[r][j][l] p[j][l] for the rows r of a block (row stride 2 n) and both
+ * lanes l, in the order of j: blocks of 8, 4 and 1 rows (all the accumulators in registers) */
+#if defined(__SSE2__)
+#define SW_ZERO(r) __m128d a##r = _mm_setzero_pd()
+#define SW_MAC(r) a##r = _mm_add_pd(a##r, _mm_mul_pd(_mm_load_pd(c + (r) * st + j), vp))
+#define SW_STORE(r) _mm_storeu_pd(acc + 2 * (r), a##r)
+static void block8(int n, const double *c, const double *p, double *acc)
 {
-    int j, q;
-    for (q = 0; q < nqc; q++) accc[q] = 0.0;
-    for (q = 0; q < nqs; q++) accs[q] = 0.0;
-    for (j = 0; j < n; j++) {
-        double cp = cps[j], sp = sps[j];
-        double cphi = ac[j] * cp + as[j] * sp, sphi = as[j] * cp - ac[j] * sp;
-        const double *cc = coef_c + (size_t)j * (size_t)nqc;
-        const double *cs = coef_s + (size_t)j * (size_t)nqs;
-        for (q = 0; q < nqc; q++) accc[q] += cc[q] * cphi;
-        for (q = 0; q < nqs; q++) accs[q] += cs[q] * sphi;
+    size_t st = 2 * (size_t)n, j;
+    SW_ZERO(0); SW_ZERO(1); SW_ZERO(2); SW_ZERO(3);
+    SW_ZERO(4); SW_ZERO(5); SW_ZERO(6); SW_ZERO(7);
+    for (j = 0; j < st; j += 2) {
+        __m128d vp = _mm_load_pd(p + j);
+        SW_MAC(0); SW_MAC(1); SW_MAC(2); SW_MAC(3);
+        SW_MAC(4); SW_MAC(5); SW_MAC(6); SW_MAC(7);
     }
+    SW_STORE(0); SW_STORE(1); SW_STORE(2); SW_STORE(3);
+    SW_STORE(4); SW_STORE(5); SW_STORE(6); SW_STORE(7);
 }
 
-/* the same for M = 5 (the default): constant trip counts, so the compiler keeps the sums in
- * registers and vectorises them (the same operations in the same order: the same values) */
-static void accumulate5(int n, const double *ac, const double *as, const double *cps,
-                        const double *sps, const double *coef_c, const double *coef_s,
-                        double *accc, double *accs)
+static void block4(int n, const double *c, const double *p, double *acc)
 {
-    double c[NQC(5)], t[NQS(5)];
-    int j, q;
-    for (q = 0; q < NQC(5); q++) c[q] = 0.0;
-    for (q = 0; q < NQS(5); q++) t[q] = 0.0;
-    for (j = 0; j < n; j++) {
-        double cp = cps[j], sp = sps[j];
-        double cphi = ac[j] * cp + as[j] * sp, sphi = as[j] * cp - ac[j] * sp;
-        const double *cc = coef_c + (size_t)j * NQC(5);
-        const double *cs = coef_s + (size_t)j * NQS(5);
-        for (q = 0; q < NQC(5); q++) c[q] += cc[q] * cphi;
-        for (q = 0; q < NQS(5); q++) t[q] += cs[q] * sphi;
+    size_t st = 2 * (size_t)n, j;
+    SW_ZERO(0); SW_ZERO(1); SW_ZERO(2); SW_ZERO(3);
+    for (j = 0; j < st; j += 2) {
+        __m128d vp = _mm_load_pd(p + j);
+        SW_MAC(0); SW_MAC(1); SW_MAC(2); SW_MAC(3);
     }
-    for (q = 0; q < NQC(5); q++) accc[q] = c[q];
-    for (q = 0; q < NQS(5); q++) accs[q] = t[q];
+    SW_STORE(0); SW_STORE(1); SW_STORE(2); SW_STORE(3);
+}
+
+static void block1(int n, const double *c, const double *p, double *acc)
+{
+    size_t st = 2 * (size_t)n, j;
+    SW_ZERO(0);
+    for (j = 0; j < st; j += 2) {
+        __m128d vp = _mm_load_pd(p + j);
+        SW_MAC(0);
+    }
+    SW_STORE(0);
+}
+#undef SW_ZERO
+#undef SW_MAC
+#undef SW_STORE
+
+/* pc, ps (n, 2) of one station pair from its ac, as and the duplicated phasors */
+static void pair_phases(int n, const double *ac, const double *as, const double *cpd,
+                        const double *spd, double *pc, double *ps)
+{
+    size_t j, st = 2 * (size_t)n;
+    for (j = 0; j < st; j += 2) {
+        __m128d c = _mm_load_pd(ac + j), s = _mm_load_pd(as + j);
+        __m128d cp = _mm_load_pd(cpd + j), sp = _mm_load_pd(spd + j);
+        _mm_store_pd(pc + j, _mm_add_pd(_mm_mul_pd(c, cp), _mm_mul_pd(s, sp)));
+        _mm_store_pd(ps + j, _mm_sub_pd(_mm_mul_pd(s, cp), _mm_mul_pd(c, sp)));
+    }
+}
+#else
+static void block_rows(int rows, int n, const double *c, const double *p, double *acc)
+{
+    size_t st = 2 * (size_t)n, j;
+    int r, l;
+    for (r = 0; r < rows; r++)
+        for (l = 0; l < 2; l++) {
+            double a = 0.0;
+            for (j = 0; j < st; j += 2) a += c[(size_t)r * st + j + l] * p[j + l];
+            acc[2 * r + l] = a;
+        }
+}
+static void block8(int n, const double *c, const double *p, double *acc)
+{
+    block_rows(8, n, c, p, acc);
+}
+static void block4(int n, const double *c, const double *p, double *acc)
+{
+    block_rows(4, n, c, p, acc);
+}
+static void block1(int n, const double *c, const double *p, double *acc)
+{
+    block_rows(1, n, c, p, acc);
+}
+
+static void pair_phases(int n, const double *ac, const double *as, const double *cpd,
+                        const double *spd, double *pc, double *ps)
+{
+    size_t j, st = 2 * (size_t)n;
+    for (j = 0; j < st; j++) {
+        pc[j] = ac[j] * cpd[j] + as[j] * spd[j];
+        ps[j] = as[j] * cpd[j] - ac[j] * spd[j];
+    }
+}
+#endif
+
+/* all rows (nrows, stride 2 n) of coef against p: blocks of 8, then 4, then single rows */
+static void row_sums(int nrows, int n, const double *coef, const double *p, double *acc)
+{
+    int r = 0;
+    size_t st = 2 * (size_t)n;
+    for (; r + 8 <= nrows; r += 8) block8(n, coef + (size_t)r * st, p, acc + 2 * r);
+    for (; r + 4 <= nrows; r += 4) block4(n, coef + (size_t)r * st, p, acc + 2 * r);
+    for (; r < nrows; r++) block1(n, coef + (size_t)r * st, p, acc + 2 * r);
+}
+
+/* the outputs of stations 2 p and 2 p + 1 (if < ns) from their sums (lanes 0 and 1) */
+static void pair_outputs(int p, int ns, int nb, double scale, const double *accc,
+                         const double *accs, double *out)
+{
+    int l, m, nq = 3 + 5 * nb;
+    for (l = 0; l < 2 && 2 * p + l < ns; l++) {
+        double *o = out + nb + 2 + (size_t)(2 * p + l) * (size_t)nq;
+        o[0] = scale * accs[l];           /* slope */
+        o[1] = scale * accs[2 + l];       /* zeta_rate */
+        o[2] = scale * accc[l];           /* slope_rate */
+        for (m = 0; m < nb; m++) {
+            double *b = o + 3 + 5 * m;
+            b[0] = scale * accc[2 * (1 + 3 * m) + l];   /* zeta */
+            b[1] = scale * accs[2 * (2 + 2 * m) + l];   /* vz */
+            b[2] = scale * accc[2 * (2 + 3 * m) + l];   /* vx */
+            b[3] = scale * accc[2 * (3 + 3 * m) + l];   /* vz_rate */
+            b[4] = scale * accs[2 * (3 + 2 * m) + l];   /* vx_rate */
+        }
+    }
 }
 
 void sk_station_waves_eval(sk_station_waves *s, double t, double travel, double speed,
                            double scale, double *out)
 {
-    int n = s->n, ns = s->ns, nb = s->nb, nqc = NQC(nb), nqs = NQS(nb), i, j, m;
+    int n = s->n, ns = s->ns, nb = s->nb, nqc = NQC(nb), nqs = NQS(nb);
+    int p, j, m;
     const double *omega = s->key + (size_t)n, *phase = s->key + 3 * (size_t)n;
-    const double *amp = s->key;
-    size_t nn = (size_t)(n > 0 ? n : 1);
-    double eo = 0.0;
-    if (!s->coef_valid || s->coef_speed != speed) coefficients(s, omega, speed);
+    size_t nn = (size_t)n;
+    if (!s->coef_valid || s->coef_speed != speed) coefficients(s, speed);
     for (m = 0; m < nb; m++) out[m] = s->kappa[m];
-    for (j = 0; j < n; j++) {
-        double we = omega[j] - s->kc[j] * speed;
-        eo += amp[j] * amp[j] * fabs(we);
-        sk_sincos(omega[j] * t - s->kc[j] * travel - phase[j], &s->sps[j], &s->cps[j]);
-    }
     out[nb] = s->energy;
-    out[nb + 1] = eo;
-    for (i = 0; i < ns; i++) {
-        double accc[1 + 3 * SK_SW_MAX_BASIS], accs[2 + 2 * SK_SW_MAX_BASIS];
-        const double *ac = s->ac + (size_t)i * nn, *as = s->as + (size_t)i * nn;
-        double *o = out + nb + 2 + (size_t)i * (size_t)(3 + 5 * nb);
-        if (nb == 5) accumulate5(n, ac, as, s->cps, s->sps, s->coef_c, s->coef_s, accc, accs);
-        else accumulate(n, nqc, nqs, ac, as, s->cps, s->sps, s->coef_c, s->coef_s, accc, accs);
-        o[0] = scale * accs[0];       /* slope */
-        o[1] = scale * accs[1];       /* zeta_rate */
-        o[2] = scale * accc[0];       /* slope_rate */
-        for (m = 0; m < nb; m++) {
-            double *b = o + 3 + 5 * m;
-            b[0] = scale * accc[1 + 3 * m];   /* zeta */
-            b[1] = scale * accs[2 + 2 * m];   /* vz */
-            b[2] = scale * accc[2 + 3 * m];   /* vx */
-            b[3] = scale * accc[3 + 3 * m];   /* vz_rate */
-            b[4] = scale * accs[3 + 2 * m];   /* vx_rate */
-        }
+    out[nb + 1] = s->energy_omega;
+    for (j = 0; j < n; j++) s->psi[j] = omega[j] * t - s->kc[j] * travel - phase[j];
+    sk_sincos_n(n, s->psi, s->sps, s->cps);
+    for (j = 0; j < n; j++) {
+        s->cpd[2 * j] = s->cpd[2 * j + 1] = s->cps[j];
+        s->spd[2 * j] = s->spd[2 * j + 1] = s->sps[j];
+    }
+    for (p = 0; p < s->npair; p++) {
+        double accc[2 * NQC(SK_SW_MAX_BASIS)], accs[2 * NQS(SK_SW_MAX_BASIS)];
+        pair_phases(n, s->acp + (size_t)p * 2 * nn, s->asp + (size_t)p * 2 * nn, s->cpd,
+                    s->spd, s->pc, s->ps);
+        row_sums(nqc, n, s->coef_c, s->pc, accc);
+        row_sums(nqs, n, s->coef_s, s->ps, accs);
+        pair_outputs(p, ns, nb, scale, accc, accs, out);
     }
 }
 

@@ -8,8 +8,12 @@
  * the rates of the elevation and of the slope, and per basis m the elevation, the vertical and
  * horizontal surface velocities and their rates, each component split over the bases by its
  * Lagrange weights w_m(k_j).  Station quantities are multiplied by `scale` (the start-up
- * ramp).  Cost per call: one sin/cos per component, then (3 + 5 M) multiply-adds per station
- * and component (the phasor at a station is a precomputed factor times the component's).
+ * ramp).  Cost per call: one sin/cos per component (two per SSE2 register), then per station
+ * and component the phasor (a precomputed factor times the component's: 4 multiplications,
+ * 2 additions) and 3 + 5 M multiply-adds, two stations per SSE2 register: at 40 stations,
+ * 50 components, M = 5 about 7.5 us (2.4 x the scalar loop it replaced, the same values bit
+ * for bit), ~20 % above the bound of SSE2 without FMA (3 multiplications or additions per
+ * cycle: the 56 000 multiply-adds and the phasors take 6.3 us at 3.3 GHz).
  */
 #ifndef SK_STATION_WAVES_H
 #define SK_STATION_WAVES_H
