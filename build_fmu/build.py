@@ -63,6 +63,25 @@ def model_identifier(name: str) -> str:
     return ident if ident[0].isalpha() else "ship_" + ident
 
 
+def _integrator_text(model) -> str:
+    """The documentation's sentence on the model's Co-Simulation integrator."""
+    from seakeep_model.motion.timedomain import model_integrator
+
+    if model_integrator(model) == "ros2":
+        return ("Co-Simulation steps with the linearly implicit W-method ROS2 (Verwer et al. "
+                "1999, gamma = 1 + 1/sqrt(2): order 2 for any matrix W, L-stable with the "
+                "exact Jacobian): two evaluations of the right-hand side per step, no "
+                "iteration, on the matrix I - gamma h W, W the exact Jacobian (sparse-ordered "
+                "LU) evaluated at the start of a step and kept for 20 steps, refactorised when "
+                "the step size changes, re-evaluated when ship.speed or a parameter changes "
+                "and when a state is saved or restored")
+    return ("Co-Simulation steps with a 2-stage SDIRK (gamma = 1 - 1/sqrt(2): L-stable, order "
+            "2), simplified Newton iterations to 1e-12 of the stage terms on the matrix "
+            "I - gamma h J (the exact Jacobian, sparse-ordered LU), reused from step to step "
+            "while Newton converges in at most 4 iterations and refreshed when it slows, when "
+            "ship.speed or a parameter changes and when a state is saved or restored")
+
+
 def _documentation(model, table: VariableTable, name: str, fmi_version: int,
                    unstable: list[tuple[float, float]]) -> str:
     def start(v) -> str:
@@ -90,11 +109,7 @@ SI units (degrees only for headings).</p>
 <h2>Method</h2>
 <p>6-DOF Cummins equation with the radiation memory as a fitted state space
 (seakeep_model.symbolic), excitation from the force RAO table of each wave component,
-interpolated in frequency, heading and speed. Co-Simulation steps with a 2-stage SDIRK
-(gamma = 1 - 1/sqrt(2): L-stable, order 2), simplified Newton iterations to 1e-12 of the
-stage terms on the matrix I - gamma h J (the exact Jacobian, sparse-ordered LU), reused from
-step to step while Newton converges in at most 4 iterations and refreshed when it slows, when
-ship.speed or a parameter changes and when a state is saved or restored; substeps of at most
+interpolated in frequency, heading and speed. {_integrator_text(model)}; substeps of at most
 <code>solver.max_step</code>. Irregular seas (parameters
 sea.*) are synthesised at initialisation from the seed; the regular-wave inputs add one
 component. Start-up ramp: every excitation force and moment (regular wave and irregular sea)

@@ -17,6 +17,10 @@ import casadi as ca
 import numpy as np
 
 from build_fmu.variables import ROLES, VariableTable
+from seakeep_model.motion.timedomain import model_integrator
+
+# sk_model.integrator (fmu_src/sk_model.h) of each model.info["integrator"]
+_INTEGRATOR_C = {"sdirk2": "SK_INT_SDIRK2", "ros2": "SK_INT_ROS2"}
 
 PREFIX = "skm_"
 FUNCTIONS = ("ode", "ode_jac_x", "out")
@@ -271,7 +275,8 @@ const sk_model SK_MODEL = {{
     {{{PREFIX}out, {PREFIX}out_work, out_sp}},
     {-1 if affine is None else len(affine)}, AFFINE_ZERO,
 {_event_initializers(model, table)},
-{_station_initializers(model, table)}
+{_station_initializers(model, table)},
+    .integrator = {_INTEGRATOR_C[model_integrator(model)]}
 }};
 """)
     if provides_derivatives(model):

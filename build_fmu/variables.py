@@ -70,7 +70,7 @@ class FmuVariable:
     origin: str = "model"   # model | runtime | events
 
 
-def _runtime_variables(max_step: float) -> list[FmuVariable]:
+def _runtime_variables(max_step: float, integrator: str = "sdirk2") -> list[FmuVariable]:
     def rt(name, unit, desc, causality, variability, typ, start, lo=None, hi=None):
         return FmuVariable(name, unit, desc, causality, variability, typ, float(start), lo, hi,
                            origin="runtime")
@@ -95,7 +95,8 @@ def _runtime_variables(max_step: float) -> list[FmuVariable]:
            "by 0.5 (1 - cos(pi t / T)) for t < T after the start time, 1 after; the wave "
            "elevations (output and at the named points) are not ramped: the sea is there, "
            "only its force is ramped", "parameter", "fixed", "Real", 20.0, 0.0),
-        rt("solver.max_step", "s", "largest internal step of the SDIRK2 integrator (> 0)",
+        rt("solver.max_step", "s", f"largest internal step of the model's "
+           f"{integrator.upper()} integrator (> 0)",
            "parameter", "tunable", "Real", max_step, 0.0),
         rt("wave.amplitude", "m", "regular wave amplitude (0 = none)", "input", "continuous",
            "Real", 0.0, 0.0),
@@ -225,7 +226,9 @@ def build_table(model, max_step: float = 0.05) -> VariableTable:
         add(d)
     # model inputs
     n_in = n_int = n_par = n_out = 0
-    runtime = _runtime_variables(max_step)
+    from seakeep_model.motion.timedomain import model_integrator
+
+    runtime = _runtime_variables(max_step, model_integrator(model))
     rt_names = {r.name for r in runtime}
     rt_inputs = [r for r in runtime if r.causality == "input" and r.name not in
                  {v.name for v in model.inputs}]

@@ -142,6 +142,7 @@ fmi2Status fmi2ExitInitializationMode(fmi2Component c)
 fmi2Status fmi2Terminate(fmi2Component c)
 {
     CHECK("fmi2Terminate", SK_S_STEP | SK_S_EVENT | SK_S_CONT);
+    sk_log_statistics(W(c)->s);
     W(c)->s->state = SK_S_TERMINATED;
     return fmi2OK;
 }

@@ -173,6 +173,7 @@ fmi3Status fmi3EnterEventMode(fmi3Instance c)
 fmi3Status fmi3Terminate(fmi3Instance c)
 {
     CHECK("fmi3Terminate", SK_S_STEP | SK_S_EVENT | SK_S_CONT);
+    sk_log_statistics(W(c)->s);
     W(c)->s->state = SK_S_TERMINATED;
     return fmi3OK;
 }

@@ -249,6 +249,7 @@ static void fill(sk_instance *s, double t)
     double r;
     int j;
     if (s->fill_valid && s->fill_t == t) return;
+    s->n_fill++;
     sk_sea_fill(s->m, &s->sea, t, travel_at(s, t), s->v);
     /* the force only: wave.elevation and wave.elevation.<point> stay the sea's own */
     r = sk_excitation_ramp(s, t);
@@ -560,24 +561,35 @@ int sk_get_derivatives(sk_instance *s, double *dx, size_t nx)
 
 /* ---- Co-Simulation -------------------------------------------------------------------- */
 
-/* One SDIRK2 substep from ti to ti + sub: the wave runtime told the stage times, the event
- * flags sampled once accepted.  0, the integrator's code (1 Newton, 2 model, 3 singular;
- * the state is then unchanged) or -1 (event evaluation failed, logged as an Error). */
-static int advance(sk_instance *s, double ti, double sub)
+/* One substep from ti to tend = ti + sub (up to rounding: the grid time of sk_do_step, so
+ * that the next substep starts at the same time, bit for bit) with the model's integrator:
+ * the wave runtime told the stage times, the event flags sampled once accepted.  0, the
+ * integrator's code (1 Newton, 2 model evaluation failed, 3 singular matrix, 4 model gave
+ * NaN or Inf; the state is then unchanged) or -1 (event evaluation failed, logged as an
+ * Error).  SDIRK2's stages are at ti + gamma sub and ti + sub; ROS2's at ti and tend, and
+ * the fill at ti is normally the one of the previous substep's end, kept by fill(). */
+static int advance(sk_instance *s, double ti, double sub, double tend)
 {
-    int rc;
+    int rc, ros2 = s->m->integrator == SK_INT_ROS2;
+    double te;
     if (s->sea.n > 0) {      /* the wave runtime may share work between the two stages */
         double ts[2];
-        sk_sdirk_stage_times(ti, sub, ts);
+        if (ros2) { ts[0] = ti; ts[1] = tend; } else sk_sdirk_stage_times(ti, sub, ts);
         sk_sea_announce_step(&s->sea, ts[0], travel_at(s, ts[0]), ts[1], travel_at(s, ts[1]),
-                             sk_sdirk_stage_interval(sub), role(s, SK_ROLE_SHIP_SPEED, 0.0));
+                             ros2 ? sub : sk_sdirk_stage_interval(sub),
+                             role(s, SK_ROLE_SHIP_SPEED, 0.0));
     }
-    rc = sk_sdirk_step(&s->sdirk, rhs_cb, jac_cb, s, ti, sub, s->v + OFF_X(s->m));
-    if (!rc && s->m->nev_flags > 0) {   /* an accepted substep: sample the event flags */
-        double te[2];
-        sk_sdirk_stage_times(ti, sub, te);
-        if (sample_events(s, te[1], 0) != SK_OK) return -1;
+    if (ros2) {
+        rc = sk_ros2_step(&s->sdirk, rhs_cb, jac_cb, s, ti, sub, tend, s->v + OFF_X(s->m));
+        te = tend;
+    } else {
+        double ts[2];
+        rc = sk_sdirk_step(&s->sdirk, rhs_cb, jac_cb, s, ti, sub, s->v + OFF_X(s->m));
+        sk_sdirk_stage_times(ti, sub, ts);
+        te = ts[1];
     }
+    if (!rc && s->m->nev_flags > 0)     /* an accepted substep: sample the event flags */
+        if (sample_events(s, te, 0) != SK_OK) return -1;
     return rc;
 }
 
@@ -585,17 +597,30 @@ static int advance(sk_instance *s, double ti, double sub)
  * step size), recursively down to SK_MAX_HALVINGS halvings: a step that a transient or a
  * non-smooth point of the model makes too large is taken in smaller pieces instead of being
  * discarded.  On failure *failed_at and *smallest tell where and with which substep. */
-static int advance_split(sk_instance *s, double ti, double sub, int depth, double *failed_at,
-                         double *smallest)
+static int advance_split(sk_instance *s, double ti, double sub, double tend, int depth,
+                         double *failed_at, double *smallest)
 {
-    int rc = advance(s, ti, sub);
+    double mid = ti + 0.5 * sub;
+    int rc = advance(s, ti, sub, tend);
     if (rc <= 0) return rc;
     if (sub < *smallest) *smallest = sub;
     *failed_at = ti;
     if (depth >= SK_MAX_HALVINGS) return rc;
-    rc = advance_split(s, ti, 0.5 * sub, depth + 1, failed_at, smallest);
+    rc = advance_split(s, ti, 0.5 * sub, mid, depth + 1, failed_at, smallest);
     if (rc) return rc;
-    return advance_split(s, ti + 0.5 * sub, 0.5 * sub, depth + 1, failed_at, smallest);
+    return advance_split(s, mid, 0.5 * sub, tend, depth + 1, failed_at, smallest);
+}
+
+/* what a failed substep's integrator code means (advance) */
+static const char *failure_reason(const sk_instance *s, int rc)
+{
+    int ros2 = s->m->integrator == SK_INT_ROS2;
+    switch (rc) {
+    case 1: return "Newton iterations did not converge";
+    case 3: return ros2 ? "singular ROS2 matrix I - gamma h W" : "singular Newton matrix";
+    case 4: return "model evaluation gave NaN or Inf";
+    default: return "model evaluation failed";
+    }
 }
 
 int sk_do_step(sk_instance *s, double t, double h)
@@ -624,7 +649,8 @@ int sk_do_step(sk_instance *s, double t, double h)
     tt = s->time;
     for (i = 0; i < n; i++) {
         double ti = tt + (double)i * sub, failed_at = ti, smallest = sub;
-        rc = advance_split(s, ti, sub, 0, &failed_at, &smallest);
+        double tend = i + 1 == n ? tt + h : tt + (double)(i + 1) * sub;
+        rc = advance_split(s, ti, sub, tend, 0, &failed_at, &smallest);
         if (rc) {
             memcpy(s->v + OFF_X(m), x0, (size_t)m->nx * sizeof(double));
             sk_events_restore(s, ev0);
@@ -633,16 +659,25 @@ int sk_do_step(sk_instance *s, double t, double h)
             /* Error, not Discard: the substep was already halved SK_MAX_HALVINGS times, so a
              * master's retry with a smaller communication step cannot help (FMPy's
              * simulate_fmu would retry a Discard forever) */
-            return error(s, "fmiDoStep: %s at t = %.9g s even with substeps of %g s "
-                         "(%d halvings of %g s); the state is restored to t = %g s",
-                         rc == 1 ? "Newton iterations did not converge"
-                         : rc == 3 ? "singular Newton matrix" : "model evaluation failed",
+            return error(s, "fmiDoStep: %s (%s integrator) at t = %.9g s even with substeps "
+                         "of %g s (%d halvings of %g s); the state is restored to t = %g s",
+                         failure_reason(s, rc),
+                         m->integrator == SK_INT_ROS2 ? "ROS2" : "SDIRK2",
                          failed_at, smallest, SK_MAX_HALVINGS, sub, tt);
         }
     }
     s->time = tt + h;
     s->dirty = 1;
     return update_outputs(s);
+}
+
+void sk_log_statistics(sk_instance *s)
+{
+    const sk_sdirk *q = &s->sdirk;
+    sk_log(s, SK_OK, "logAll", "integrator %s: %ld steps, %ld right-hand sides, %ld Jacobians, "
+           "%ld factorisations, %ld wave fills",
+           s->m->integrator == SK_INT_ROS2 ? "ROS2" : "SDIRK2", q->n_steps, q->n_rhs, q->n_jac,
+           q->n_lu, s->n_fill);
 }
 
 /* ---- state save / restore ------------------------------------------------------------- */

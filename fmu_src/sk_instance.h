@@ -45,6 +45,7 @@ typedef struct sk_instance {
     int dirty;               /* internals/outputs not yet evaluated at (time, x, u, p) */
     int fill_valid;          /* the wave runtime's values in v are those of time fill_t */
     double fill_t;
+    long n_fill;             /* statistics: fills computed (not kept from the same time) */
     sk_sea sea;
 
     /* CasADi work memory (sized for the largest of ode, jac_x, out) */
@@ -86,6 +87,11 @@ int sk_get_derivatives(sk_instance *s, double *dx, size_t nx);
 
 /* Co-Simulation: integrate from current time (must equal t) over h > 0 */
 int sk_do_step(sk_instance *s, double t, double h);
+
+/* Log (category logAll, when logging is on) the integrator's statistics since
+ * instantiation: steps, right-hand sides, Jacobians, factorisations, wave fills.  Called by
+ * fmiTerminate. */
+void sk_log_statistics(sk_instance *s);
 
 /* The start-up ramp factor of the wave excitation at time t (parameter sea.ramp_time,
  * 0.5 (1 - cos(pi (t - t0) / T)) for t - t0 < T, else 1): fill() multiplies the excitation.*

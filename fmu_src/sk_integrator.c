@@ -52,6 +52,7 @@ int sk_sdirk_init(sk_sdirk *s, int n)
      * (>= 3 s), over which the nonlinear model's Jacobian (wetted hull) changes by a small
      * part; a Jacobian costs ~9 rhs there, so this adds ~0.45 rhs per step to the 2 */
     s->w_max_age = 20;
+    s->ros2_gamma = 1.70710678118654752440;   /* 1 + 1/sqrt(2) */
     s->J = calloc(nn * nn, sizeof(double));
     s->M = calloc(nn * nn, sizeof(double));
     s->k1 = calloc(nn, sizeof(double));
@@ -359,7 +360,11 @@ int sk_sdirk_step(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, double t
 
 /* ---- ROS2 (see sk_integrator.h) ------------------------------------------------------ */
 
-#define SK_ROS2_GAMMA 1.70710678118654752440   /* 1 + 1/sqrt(2) */
+/* gamma: both roots of gamma^2 - 2 gamma + 1/2 = 0 make ROS2 L-stable (R(-inf) = 1 - 2/gamma
+ * + 1/(2 gamma^2) = 0).  Verwer et al. take 1 + 1/sqrt(2), for which R(z) >= 0 on the negative
+ * axis (positivity of their photochemistry); 1 - 1/sqrt(2) gives, for the exact W, SDIRK2's
+ * stability function, whose error on an oscillation, |R(i th) - e^{i th}| = 0.040 th^3, is 34
+ * times smaller than the 1.36 th^3 of 1 + 1/sqrt(2) (th = w h). */
 
 /* out := (I - gh W)^{-1} b with the present factors (out may not alias b) */
 static void solve_into(sk_sdirk *s, const double *b, double *out)
@@ -374,7 +379,7 @@ int sk_ros2_step(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, double t,
                  double t_end, double *x)
 {
     int n = s->n, i;
-    double gh = SK_ROS2_GAMMA * h, *k1 = s->k1, *k2 = s->k2, *f = s->r, *Y = s->Y;
+    double gh = s->ros2_gamma * h, *k1 = s->k1, *k2 = s->k2, *f = s->r, *Y = s->Y;
     double chk = 0.0;
     if (n == 0) return 0;
     if (!s->w_valid || s->w_age >= s->w_max_age) {     /* W = J(t, x) */

@@ -97,7 +97,13 @@ typedef struct {
                           const double *k, double t, double travel, double speed,
                           double scale, double *v);
     void (*stations_release)(void **state);
+    /* The Co-Simulation integrator (sk_integrator.h), chosen per model at build time from
+     * model.info["integrator"] by codegen.py (designated initializer): SK_INT_SDIRK2 (the
+     * default, 0) or SK_INT_ROS2. */
+    int integrator;
 } sk_model;
+
+enum { SK_INT_SDIRK2 = 0, SK_INT_ROS2 = 1 };
 
 extern const sk_model SK_MODEL;  /* defined in the generated model_data.c (const) */
 

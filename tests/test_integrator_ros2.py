@@ -27,7 +27,6 @@ from seakeep_model.errors import SeakeepError
 from seakeep_model.motion.timedomain import (
     ROS2_GAMMA,
     model_integrator,
-    regular_wave,
     ros2_steps,
     simulate,
 )
@@ -72,7 +71,7 @@ static int jac(void *ctx, double t, const double *y, double *J)
     return 0;
 }
 
-/* usage: harness PROBLEM WMODE MAXAGE H STEPS [INVALIDATE_EVERY [HALF_H_EVERY]]
+/* usage: harness PROBLEM WMODE MAXAGE H STEPS [INVALIDATE_EVERY [HALF_H_EVERY [GAMMA]]]
  * prints the final state, then the statistics steps rhs jac lu */
 int main(int argc, char **argv)
 {
@@ -88,6 +87,7 @@ int main(int argc, char **argv)
     n = problem == 1 ? 1 : 3;
     if (sk_sdirk_init(&s, n)) return 2;
     s.w_max_age = atoi(argv[3]);
+    if (argc > 8) s.ros2_gamma = atof(argv[8]);
     for (i = 0; i < steps; i++) {
         double hi = (alt && (i / alt) % 2) ? 0.5 * h : h;
         if (inv && i % inv == inv - 1) sk_sdirk_invalidate(&s);
@@ -119,7 +119,8 @@ def jac_problem(y: np.ndarray) -> np.ndarray:
                      [0.0, 0.0, -2.0 * y[2]]])
 
 
-def python_ros2(h: float, w: str = "exact", max_age: int = 20) -> np.ndarray:
+def python_ros2(h: float, w: str = "exact", max_age: int = 20,
+                gamma: float = ROS2_GAMMA) -> np.ndarray:
     """The final state at T_END with W exact (refreshed every max_age steps), zero, or the
     Jacobian at t = 0 for the whole run ("stale")."""
     n = round(T_END / h)
@@ -128,7 +129,14 @@ def python_ros2(h: float, w: str = "exact", max_age: int = 20) -> np.ndarray:
     jacs = {"exact": lambda _k, y: jac_problem(y), "zero": lambda _k, y: np.zeros((3, 3)),
             "stale": lambda _k, _y: jac_problem(y0)}
     return ros2_steps(lambda _k, t, y: f_problem(t, y), jacs[w], y0, times,
-                      w_max_age=max_age if w != "stale" else 10**9)[-1]
+                      w_max_age=max_age if w != "stale" else 10**9, gamma=gamma)[-1]
+
+
+def ros2_r(z: complex, gamma: float) -> complex:
+    """The stability function of ROS2 with the exact W: x_1 = R(z) x_0 for x' = lambda x,
+    z = lambda h (from the two stage equations)."""
+    d = 1.0 - gamma * z
+    return 1.0 + 1.5 * z / d + 0.5 * z * (1.0 + (z - 2.0) / d) / d
 
 
 @pytest.fixture(scope="module")
@@ -160,21 +168,24 @@ def harness(tmp_path_factory):
 
 # ---- order, L-stability, C = Python ------------------------------------------------------
 
-STEPS = (0.01, 0.005, 0.0025)
+STEPS = (0.005, 0.0025, 0.00125)
+GAMMA_SMALL = 1.0 - 1.0 / math.sqrt(2.0)   # the other L-stable root (sk_integrator.c)
 
 
+@pytest.mark.parametrize("gamma", [ROS2_GAMMA, GAMMA_SMALL])
 @pytest.mark.parametrize("w", ["exact", "zero", "stale"])
-def test_order_two_for_the_exact_and_for_a_wrong_W(w):
+def test_order_two_for_the_exact_and_for_a_wrong_W(w, gamma):
     """The global error at t = 2 s falls by ~4 per halving of h with the exact Jacobian AND
     with W = 0 (then ROS2 is Heun's explicit method) or the Jacobian of t = 0 kept for the
-    whole run: order 2 does not depend on W. Measured ratios 3.67-4.01 on these steps (the
-    O(h^3) term makes them 4 (1 + O(h))); [3.5, 4.5] separates order 2 from 1 (ratio 2) and 3
-    (ratio 8)."""
-    err = [np.max(np.abs(python_ros2(h, w) - exact(T_END))) for h in STEPS]
+    whole run: order 2 does not depend on W. For both L-stable gammas. Measured ratios
+    3.67-4.01 on these steps (the O(h^3) term makes them 4 (1 + O(h)); with the small gamma
+    and the exact W the h^2 term is 370 times smaller and the ratio still 3.3 at h = 0.01,
+    hence these small steps); [3.5, 4.5] separates order 2 from 1 (ratio 2) and 3 (ratio 8)."""
+    err = [np.max(np.abs(python_ros2(h, w, gamma=gamma) - exact(T_END))) for h in STEPS]
     ratios = [err[i] / err[i + 1] for i in range(len(err) - 1)]
     assert all(3.5 < r < 4.5 for r in ratios), (err, ratios)
-    # and the error is that of the method, not rounding (1e-5 at h = 0.0025, >> 1e-15)
-    assert err[-1] > 1e-7
+    # and the error is that of the method, not rounding (>= 1.3e-7 here, rounding ~1e-15)
+    assert err[-1] > 1e-9
 
 
 def test_l_stable_with_the_exact_W_not_with_a_wrong_one():
@@ -184,8 +195,7 @@ def test_l_stable_with_the_exact_W_not_with_a_wrong_one():
     explicit and blows up (R = 1 + z + z^2/2 = 5e7)."""
     h, z = 1.0, -1e4
     lam = z / h
-    d = 1.0 - ROS2_GAMMA * z
-    r_exact = 1.0 + 1.5 * z / d + 0.5 * z * (1.0 + (z - 2.0) / d) / d
+    r_exact = ros2_r(z, ROS2_GAMMA)
     y_exact = ros2_steps(lambda _k, _t, y: lam * y, lambda _k, _y: np.array([[lam]]),
                          np.array([1.0]), np.array([0.0, h]))[-1, 0]
     y_zero = ros2_steps(lambda _k, _t, y: lam * y, lambda _k, _y: np.zeros((1, 1)),
@@ -206,6 +216,8 @@ def test_c_step_equals_the_python_step_and_l_stability_in_c(harness):
     assert st == {"steps": 200, "rhs": 400, "jac": 10, "lu": 10}   # 2 rhs/step, W every 20
     y_c, _ = harness(0, 1, 20, 0.01, 200)       # W = 0
     assert np.max(np.abs(y_c - python_ros2(0.01, "zero"))) < 1e-13
+    y_c, _ = harness(0, 0, 20, 0.01, 200, 0, 0, GAMMA_SMALL)
+    assert np.max(np.abs(y_c - python_ros2(0.01, gamma=GAMMA_SMALL))) < 1e-13
     y1, _ = harness(1, 0, 20, 1.0, 1)
     assert 0.0 < y1[0] < 1e-4
     y1, _ = harness(1, 1, 20, 1.0, 1)
@@ -241,6 +253,8 @@ def test_model_integrator_default_and_bad_value():
 # ---- the nonlinear FMU ----------------------------------------------------------------------
 
 A, OMEGA, SPEED, DT, T_SIM = 1.0, 0.75, 5.0, 0.05, 40.0
+# the regular wave through the model's own inputs, as the FMU's wave.* inputs (not ramped)
+WAVE = {"wave.amplitude": A, "wave.omega": OMEGA, "wave.heading": 180.0}
 
 
 @pytest.fixture(scope="module")
@@ -253,7 +267,8 @@ def nonlinear(tmp_path_factory):
 
     nl = build_nonlinear_model(loads_hull(shallow_wigley(11)),
                                NonlinearOptions(sections_method="lewis", n_coarse=10))
-    model = dataclasses.replace(nl.model, info={**nl.model.info, "integrator": "ros2"})
+    sm = getattr(nl, "model", nl)   # the SymbolicModel (or a NonlinearModel holding it)
+    model = dataclasses.replace(sm, info={**sm.info, "integrator": "ros2"})
     path = build_fmu(model, tmp_path_factory.mktemp("ros2fmu") / "nl.fmu", 2,
                      osp_beside=False)
     return model, str(path)
@@ -269,9 +284,7 @@ def _run_fmu(path: str, max_step: float = DT):
 
     r = simulate_fmu(path, stop_time=T_SIM, output_interval=DT, debug_logging=True,
                      logger=logger,
-                     start_values={"wave.amplitude": A, "wave.omega": OMEGA,
-                                   "wave.heading": 180.0, "ship.speed": SPEED,
-                                   "solver.max_step": max_step},
+                     start_values={**WAVE, "ship.speed": SPEED, "solver.max_step": max_step},
                      output=["motion.heave", "motion.pitch"])
     stats = [m for m in messages if m.startswith("integrator ")]
     assert len(stats) == 1, messages[-5:]
@@ -287,10 +300,12 @@ def test_nonlinear_fmu_ros2_equals_python_and_counts(nonlinear):
     seas and the LUs differ by rounding, ~1e-15 of the 0.5 m heave per step);
     (2) 2 right-hand sides per step exactly, a Jacobian every 20 steps, and one wave fill per
     step (the fill at t_n + h is the next step's first stage, kept by time);
-    (3) SDIRK2 (Python) differs by the O(h^2) error of the two second-order schemes: their
-    error constants differ, the estimate is (w_e h)^2 / 12 ~ 2e-3 relative to the heave
-    amplitude at w_e h = 0.16 (both schemes' phase errors are of that order); asserted
-    between 1e-5 and 1e-2 of the amplitude, and 4x smaller at half the step."""
+    (3) SDIRK2 (Python) differs by ROS2's O(h^2) error: on an oscillation x' = i w x the local
+    error of ROS2 with gamma = 1 + 1/sqrt(2) is 1.36 (w h)^3, of SDIRK2 0.040 (w h)^3 (their
+    stability functions, computed below), so the difference is ROS2's error, 34 times SDIRK2's:
+    measured against Radau (rtol 1e-10), 1.6e-2 (ROS2) and 5e-4 (SDIRK2) of the heave amplitude
+    at h = 0.05 s; asserted between 3e-3 and 5e-2 of the amplitude, and 4 times smaller at
+    half the step (3 to 5: order 2 within the O(h^3) term)."""
     model, path = nonlinear
     assert model_integrator(model) == "ros2"
     r, text, st = _run_fmu(path)
@@ -301,8 +316,7 @@ def test_nonlinear_fmu_ros2_equals_python_and_counts(nonlinear):
     # one fill per step (the stage at t_n + h) and the start's: the t_n stage and the
     # outputs at t_n + h reuse the fill of the same time
     assert st["wave fills"] <= n + 2, st
-    waves = regular_wave(A, OMEGA, 180.0)
-    ds = simulate(model, T_SIM, DT, waves=waves, speed=SPEED)
+    ds = simulate(model, T_SIM, DT, inputs=WAVE, speed=SPEED)
     assert ds.attrs["method"] == "ros2"
     heave = ds["motion.heave"].values
     amp = np.max(np.abs(heave))
@@ -310,11 +324,16 @@ def test_nonlinear_fmu_ros2_equals_python_and_counts(nonlinear):
     np.testing.assert_allclose(r["motion.heave"], heave, rtol=0, atol=1e-12)
     np.testing.assert_allclose(r["motion.pitch"], ds["motion.pitch"].values, rtol=0,
                                atol=1e-13)
-    diff = np.max(np.abs(simulate(model, T_SIM, DT, waves=waves, speed=SPEED,
-                                  method="sdirk2")["motion.heave"].values - heave))
-    assert 1e-5 * amp < diff < 1e-2 * amp, diff / amp
-    half = simulate(model, T_SIM, DT / 2, waves=waves, speed=SPEED)["motion.heave"].values
-    half_s = simulate(model, T_SIM, DT / 2, waves=waves, speed=SPEED,
-                      method="sdirk2")["motion.heave"].values
-    ratio = diff / np.max(np.abs(half - half_s))
-    assert 3.0 < ratio < 5.0, ratio    # O(h^2): 4, within the O(h^3) term
+    def sim(dt: float, method: str | None = None) -> np.ndarray:
+        return simulate(model, T_SIM, dt, inputs=WAVE, speed=SPEED,
+                        method=method)["motion.heave"].values
+
+    diff = np.max(np.abs(sim(DT, "sdirk2") - heave))
+    assert 3e-3 * amp < diff < 5e-2 * amp, diff / amp
+    ratio = diff / np.max(np.abs(sim(DT / 2) - sim(DT / 2, "sdirk2")))
+    assert 3.0 < ratio < 5.0, ratio
+    th = 0.05
+    assert abs(ros2_r(1j * th, ROS2_GAMMA) - np.exp(1j * th)) / th**3 == pytest.approx(1.36,
+                                                                                     abs=0.01)
+    assert abs(ros2_r(1j * th, GAMMA_SMALL) - np.exp(1j * th)) / th**3 == pytest.approx(
+        0.0404, abs=0.001)

@@ -1,6 +1,10 @@
 """The Python time-domain simulator of the symbolic model (the same model the FMU runs).
 
-Integration (default "sdirk2"): the two-stage singly diagonally implicit Runge-Kutta method of
+Integration: by default the model's own integrator, `model_integrator(model)` =
+model.info["integrator"] ("sdirk2" when absent), the scheme its FMU steps with; "sdirk2",
+"ros2" and "radau" can be chosen by `simulate(method=...)`.
+
+"sdirk2": the two-stage singly diagonally implicit Runge-Kutta method of
 Alexander (1977) with gamma = 1 - 1/sqrt(2):
 
     c = (gamma, 1),  A = [[gamma, 0], [1 - gamma, gamma]],  b = (1 - gamma, gamma)
@@ -11,8 +15,21 @@ matrix I - h gamma J, J = ode_jac_x (simplified Newton; the model is linear apar
 roll quadratic damping and the actuator clips, so one or two iterations converge). The LU
 factorisation is kept from step to step while the speed is unchanged and Newton converges
 within three iterations, and refreshed otherwise. This is the scheme the FMU's C runtime
-uses. "radau" runs scipy.integrate.solve_ivp(method="Radau") with the CasADi Jacobian, as a
-tight-tolerance reference.
+uses.
+
+"ros2": the linearly implicit W-method of Verwer, Spee, Blom & Hundsdorfer (1999, SIAM J.
+Sci. Comput. 20), gamma = 1 + 1/sqrt(2), for models with an expensive right-hand side (the
+nonlinear heave-pitch-roll model): two evaluations of f per step, no iteration,
+
+    (I - gamma h W) k1 = f(t_n, x_n)
+    (I - gamma h W) k2 = f(t_n + h, x_n + h k1) - 2 k1
+    x_{n+1} = x_n + 1.5 h k1 + 0.5 h k2,
+
+order 2 for any W, L-stable for the exact Jacobian. W = ode_jac_x at the start of a step,
+kept for `ROS2_W_MAX_AGE` = 20 steps and re-evaluated then and when the speed changes: the
+policy and the arithmetic of the FMU's fmu_src/sk_integrator.c (sk_ros2_step), so the two
+agree to rounding. "radau" runs scipy.integrate.solve_ivp(method="Radau") with the CasADi
+Jacobian, as a tight-tolerance reference.
 
 Inputs at each stage time: ship.speed from a constant or a piecewise-linear schedule; the
 travelled distance x_s = int U dt (exact for piecewise-linear U) for the wave phase; the
@@ -41,6 +58,21 @@ from seakeep_model.errors import SeakeepError
 from seakeep_model.motion.excitation import component_arrays, excitation_force, wave_elevation
 
 GAMMA = 1.0 - 1.0 / np.sqrt(2.0)
+ROS2_GAMMA = 1.0 + 1.0 / np.sqrt(2.0)
+# ROS2's W is re-evaluated after this many steps (fmu_src/sk_integrator.c, w_max_age: 1 s at
+# 0.05 s steps, a fraction of a wave period, ~0.45 rhs per step for the nonlinear model)
+ROS2_W_MAX_AGE = 20
+INTEGRATORS = ("sdirk2", "ros2")
+
+
+def model_integrator(model) -> str:
+    """The model's own fixed-step integrator, model.info["integrator"]: "sdirk2" (default)
+    or "ros2" (the scheme its FMU steps with, fmu_src/sk_model.h)."""
+    name = (model.info or {}).get("integrator", "sdirk2")
+    if name not in INTEGRATORS:
+        raise SeakeepError(f"model.info['integrator'] = {name!r}: unknown integrator "
+                           f"(expected one of {', '.join(INTEGRATORS)})")
+    return name
 
 
 def regular_wave(amplitude: float, omega: float, heading_deg: float, phase: float = 0.0,
@@ -180,7 +212,7 @@ def simulate(
     params: Mapping[str, float] | None = None,
     x0: np.ndarray | Mapping[str, float] | None = None,
     ramp_time: float = 0.0,
-    method: str = "sdirk2",
+    method: str | None = None,
     rtol: float = 1e-8,
     newton_tol: float = 1e-10,
 ) -> xr.Dataset:
@@ -192,7 +224,8 @@ def simulate(
     params: parameter overrides by name. x0: initial state vector or {state name: value}.
     ramp_time: start-up ramp T of the excitation, s (`excitation_ramp`; 0 = none; the FMU's
     sea.ramp_time defaults to 20 s, pass the same value to compare).
-    method: "sdirk2" (fixed step dt, the FMU's scheme) or "radau" (adaptive reference).
+    method: "sdirk2" or "ros2" (fixed step dt, the FMU's schemes), "radau" (adaptive
+    reference) or None: the model's own, `model_integrator(model)`.
     Returns an xarray.Dataset over "time" with every output (units in attrs) and "state".
     """
     if not (np.isfinite(t_end) and t_end > 0 and np.isfinite(dt) and dt > 0):
@@ -209,13 +242,17 @@ def simulate(
             raise SeakeepError(f"simulate: x0 must have {model.nx} entries")
     n = int(round(t_end / dt))
     times = np.arange(n + 1) * dt
+    if method is None:
+        method = model_integrator(model)
+    u_all = build(times)
     if method == "sdirk2":
         states = _sdirk2(model, build, p, x, times, newton_tol)
+    elif method == "ros2":
+        states = _ros2(model, u_all, p, x, times)
     elif method == "radau":
         states = _radau(model, build, p, x, times, rtol)
     else:
-        raise SeakeepError(f"simulate: unknown method '{method}' (sdirk2 or radau)")
-    u_all = build(times)
+        raise SeakeepError(f"simulate: unknown method '{method}' (sdirk2, ros2 or radau)")
     y = np.asarray(model.out.map(len(times))(states.T, u_all.T, np.tile(p, (len(times), 1)).T))
     data = {v.name: ("time", y[k], {"units": v.unit, "description": v.description})
             for k, v in enumerate(model.outputs)}
@@ -262,6 +299,45 @@ def _sdirk2(model, build, p, x, times, newton_tol) -> np.ndarray:
         x = z
         out[step + 1] = x
     return out
+
+
+def ros2_steps(f, jac, x, times, w_max_age: int = ROS2_W_MAX_AGE,
+               refresh: Callable[[int], bool] | None = None,
+               gamma: float = ROS2_GAMMA) -> np.ndarray:
+    """ROS2 over the grid `times` (constant step) from x: f(step, t, x) -> dx/dt with the
+    inputs of times[step] (stage 1) or times[step + 1] (stage 2), jac(step, x) -> W at the
+    start of `step`. W is re-evaluated at the first step, after `w_max_age` steps and where
+    refresh(step) is true. gamma: 1 + 1/sqrt(2) (Verwer et al., the FMU's default) or
+    1 - 1/sqrt(2) (L-stable too, SDIRK2's stability function). Returns the (len(times), nx)
+    states. The FMU's arithmetic (sk_ros2_step), to the rounding of the LU."""
+    h = times[1] - times[0]
+    out = np.empty((len(times), len(x)))
+    out[0] = x
+    eye = np.eye(len(x))
+    lu = None
+    age = 0
+    for step in range(len(times) - 1):
+        if lu is None or age >= w_max_age or (refresh is not None and refresh(step)):
+            lu = scipy.linalg.lu_factor(eye - (gamma * h) * np.asarray(jac(step, x)))
+            age = 0
+        k1 = scipy.linalg.lu_solve(lu, np.asarray(f(step, times[step], x)).ravel())
+        f2 = np.asarray(f(step + 1, times[step + 1], x + h * k1)).ravel()
+        k2 = scipy.linalg.lu_solve(lu, f2 - 2.0 * k1)
+        x = x + 1.5 * h * k1 + 0.5 * h * k2
+        if not np.all(np.isfinite(x)):
+            raise SeakeepError(f"simulate: ROS2 gave NaN or Inf at t = {times[step]:g} s")
+        age += 1
+        out[step + 1] = x
+    return out
+
+
+def _ros2(model, u, p, x, times) -> np.ndarray:
+    """ROS2 with the inputs u (len(times), nu) at the grid times (both stage times are grid
+    times); W refreshed also when ship.speed changes, as the FMU does."""
+    speed = u[:, model.index("inputs", "ship.speed")]
+    return ros2_steps(lambda k, _t, xx: model.ode(xx, u[k], p),
+                      lambda k, xx: model.ode_jac_x(xx, u[k], p), x, times,
+                      refresh=lambda k: k > 0 and speed[k] != speed[k - 1])
 
 
 def _radau(model, build, p, x, times, rtol) -> np.ndarray:
