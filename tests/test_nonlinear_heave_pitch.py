@@ -28,7 +28,8 @@ G = 9.81
 @pytest.fixture(scope="module")
 def wigley():
     hull = load_hull("wigley")
-    return hull, build_nonlinear(hull, NonlinearOptions(sections_method="lewis"))
+    return hull, build_nonlinear(hull, NonlinearOptions(sections_method="lewis",
+                                                        energy_form=True))
 
 
 def _uvec(model, **values):

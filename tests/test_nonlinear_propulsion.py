@@ -28,11 +28,14 @@ G = 9.81
 @pytest.fixture(scope="module")
 def wigley():
     """The model without the irregular-sea station inputs (wave_basis = 0: thrust and drag do
-    not read them, and the build is 3x faster), and the same without propulsion."""
+    not read them, and the build is 3x faster; with the energy-form switch for the power
+    test), and the same without propulsion."""
     hull = load_hull("wigley")
-    nl = build_nonlinear(hull, NonlinearOptions(sections_method="lewis", wave_basis=0))
+    nl = build_nonlinear(hull, NonlinearOptions(sections_method="lewis", wave_basis=0,
+                                                energy_form=True))
     bare = build_nonlinear(hull, NonlinearOptions(sections_method="lewis", tables=nl.tables,
-                                                  wave_basis=0, propulsion=False))
+                                                  wave_basis=0, propulsion=False,
+                                                  energy_form=True))
     return hull, nl, bare
 
 

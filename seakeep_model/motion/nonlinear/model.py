@@ -74,8 +74,10 @@ Per strip x_i, per time step (tables.py for the section functions):
   term otherwise). The acceleration terms give the added-mass matrix
   [[cos^2 s0, -cos s1], [-cos s1, s2]] (Chu's s0, s1, s2 with x' = -x).
   Chu's momentum form is not energy conserving when m' changes with immersion (it loses
-  1/2 dm'/dt w^2, the impact loss of slamming); the parameter model.added_mass.energy_form = 1
-  adds the terms that turn it into the Lagrangian (energy-conserving) form.
+  1/2 dm'/dt w^2, the impact loss of slamming); built with NonlinearOptions(energy_form=True)
+  the model has the parameter model.added_mass.energy_form, whose value 1 adds the terms that
+  turn it into the Lagrangian (energy-conserving) form (left out by default: the gradient of
+  the fluid kinetic energy costs ~40 % of an evaluation).
 * radiation damping (the paper neglects wave-making damping, "conservative"; here a default-on
   option, parameter model.radiation_damping = 1): f_d = -b'(x, h, w_r) w with
   b' = a33_inf(x, h) * b33(x, w_r) / a33_inf(x, 0), the 2-D damping of the ordinary strip
@@ -160,12 +162,18 @@ import scipy.interpolate
 
 from seakeep_model.errors import SeakeepError
 from seakeep_model.motion.excitation import ExcitationTable
-from seakeep_model.motion.nonlinear.lookup import cubic_spline
+from seakeep_model.motion.nonlinear.lookup import cubic_spline, station_cubic_splines
 from seakeep_model.motion.nonlinear.propulsion import (
     PROPULSION_OUTPUTS,
     propulsion_geometry,
     propulsion_parameters,
     propulsion_terms,
+)
+from seakeep_model.motion.nonlinear.station import (
+    OUT_NAMES,
+    call_station,
+    station_constants,
+    station_function,
 )
 from seakeep_model.motion.nonlinear.station_waves import (
     BASIS_QUANTITIES,
@@ -195,6 +203,9 @@ class NonlinearOptions:
     equations and parameters altogether (True: in, switched off by their parameters).
     wave_basis: M, the number of basis wave numbers of the irregular sea's station inputs
     (station_waves.py; 0: no sea inputs, the regular wave only).
+    energy_form: True adds the parameter model.added_mass.energy_form (start 0: Chu's form)
+    and the terms that switch to the energy-conserving form; False (default) leaves them out
+    (they cost ~40 % of the model's evaluation: the gradient of the fluid kinetic energy).
     """
 
     speed: float = 0.0
@@ -211,6 +222,7 @@ class NonlinearOptions:
     tables: ImmersionTables | None = None
     propulsion: bool = True
     wave_basis: int = 5
+    energy_form: bool = False
 
 
 @dataclass
@@ -218,6 +230,7 @@ class NonlinearModel:
     """What build gives: the SymbolicModel plus diagnostics (CasADi functions of (x, u, p)).
 
     strips: per-station (S, 8) columns h, A, S, b, f_B, f_FK, f_m + f_d (z'), m'.
+    station: the one strip's Function (station.py) and station_constants its (S, cst) rows.
     energy: total mechanical energy (J; exact only in calm water at U = 0).
     """
 
@@ -225,6 +238,8 @@ class NonlinearModel:
     tables: ImmersionTables
     strips: ca.Function
     energy: ca.Function
+    station: ca.Function | None = None
+    station_constants: np.ndarray | None = None
     info: dict = field(default_factory=dict)
 
 
@@ -240,17 +255,6 @@ def _pair_sum(terms: list):
     total = terms[n // 2] if n % 2 else 0.0
     for i in range(n // 2):
         total = total + (terms[i] + terms[n - 1 - i])
-    return total
-
-
-def _series(area, first, higher, kz, zs: float):
-    """G = int int e^{-k' z} dA = sum_n (kz)^n / n! M_n, kz = -k' z_scale, from the area, the
-    first moment and the higher nondimensional moments M_2.. (tables.py)."""
-    mom = [area, first / zs] + [higher[n] for n in range(higher.numel())]
-    total, term = 0.0, 1.0
-    for n, m_n in enumerate(mom):
-        total = total + term * m_n
-        term = term * kz / (n + 1)
     return total
 
 
@@ -313,17 +317,17 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     beta = np.where(has0[:, None], tb.b33 / np.where(has0, a0, 1.0)[:, None], 0.0)
     f_kappa = cubic_spline("nl_kappa", tb.omega, kappa)
     f_beta = cubic_spline("nl_beta", tb.omega, beta)
-    hs = ca.SX.sym("h")
-    hsc = _clamp(hs, float(tb.h[0]), float(tb.h[-1]))
-    f_geo = []
-    for i in range(n_st):
-        spline = cubic_spline(f"nl_geo{i}", tb.h, np.vstack([tb.q[i], tb.moments[i, 2:]]))
-        geo_i = spline(hsc)
-        q_i = geo_i[0] + float(tb.a_full[i]) * ca.fmax(hs - float(tb.h[-1]), 0.0)  # submerged
-        a_i = ca.jacobian(q_i, hs)
-        f_geo.append(ca.Function(f"nl_section{i}", [hs],
-                                 [q_i, a_i, ca.jacobian(a_i, hs), geo_i[1:]]))
-    f_am = [cubic_spline(f"nl_am{i}", tb.h_am, tb.a33_inf[i][None, :]) for i in range(n_st)]
+    # the sections of all stations in shared tables, station index as an input (station.py)
+    hs, i_s, af_s = ca.SX.sym("h"), ca.SX.sym("i"), ca.SX.sym("a_full")
+    # (the higher moments divided by n!: the series' coefficients, station.series)
+    inv_fact = np.array([1.0 / math.factorial(n) for n in range(2, tb.moments.shape[1])])
+    geo_s = station_cubic_splines("nl_geo", tb.h, np.concatenate(
+        [tb.q[:, None, :], tb.moments[:, 2:] * inv_fact[None, :, None]], axis=1))(i_s, hs)
+    q_s = geo_s[0] + af_s * ca.fmax(hs - float(tb.h[-1]), 0.0)   # fully submerged above
+    a_s = ca.jacobian(q_s, hs)
+    f_section = ca.Function("nl_section", [i_s, af_s, hs],
+                            [q_s, a_s, ca.jacobian(a_s, hs), geo_s[1:]])
+    f_am_s = station_cubic_splines("nl_am", tb.h_am, tb.a33_inf[:, None, :])
     zs = tb.z_scale
     dh = float(tb.h[1] - tb.h[0])
     b_floor = 1e-3 * float(np.max(tb.b_exact))   # m: below it the Smith factor is not used
@@ -401,8 +405,6 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
         Variable("model.radiation_damping", "1", "strip-theory radiation damping on (1) / off "
                  "(0, Chu's assumption)", float(opt.radiation_damping), "parameter", "tunable",
                  0.0, 1.0),
-        Variable("model.added_mass.energy_form", "1", "0: Chu's momentum form d/dt(m'w); "
-                 "1: energy-conserving (Lagrangian) form", 0.0, "parameter", "tunable", 0.0, 1.0),
         Variable("model.hydro.omega_ref", "rad/s", "frequency of the added mass and damping "
                  "when wave.omega = 0", float(omega_ref), "parameter", "tunable", 0.0),
         Variable("model.roll_damping.linear", "N.m.s/rad", "linear roll damping B1",
@@ -418,6 +420,10 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
         Variable("model.slamming.band", "m", "keel-immersion band of the slamming flag",
                  float(band), "parameter", "tunable", 0.0),
     ]
+    if opt.energy_form:
+        params.append(Variable("model.added_mass.energy_form", "1", "0: Chu's momentum form "
+                               "d/dt(m'w); 1: energy-conserving (Lagrangian) form", 0.0,
+                               "parameter", "tunable", 0.0, 1.0))
     prop_geom = propulsion_geometry(hull, tb) if opt.propulsion else None
     if prop_geom is not None:
         params += propulsion_parameters(prop_geom)
@@ -461,92 +467,44 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     kap = f_kappa(w_rep)
     bet = f_beta(w_rep)
     c, s = ca.cos(th), ca.sin(th)
-    pos = ca.vertcat(zz, th, wph)
-    posd = ca.vertcat(zd, thd, omega_e)
 
     def zeta_at(xe):
         return amp * ca.cos(kc * xe - wph)
 
-    cols = {n: [] for n in ("h", "A", "S", "b", "fB", "fFK", "fm", "mp", "w", "Gk", "hd",
-                            "wdot", "acc")}
-    # per-station terms, summed afterwards mirror-pairwise (_pair_sum)
-    acc_terms = {n: [] for n in ("qz", "qt", "s0", "s1", "s2", "t_fluid", "i_t", "vol", "mom1")}
-    ends = {}
+    # one strip's physics as one Function, called per station (station.py)
+    n_higher = int(tb.moments.shape[1]) - 2
+    f_station = station_function(f_section, f_am_s, n_higher=n_higher, n_basis=n_basis,
+                                 rho=rho, g=g, zs=zs, b_floor=b_floor, h_am=(ha_lo, ha_hi),
+                                 energy_form=opt.energy_form)
+    cst = station_constants(f_section, xs, tb.a_full, tb.deck - 2.0 * dh)
+    glob = ca.vertcat(zz, zd, c, s, thd, wph, speed, amp, om, k, kc, ca.cos(mu), omega_e,
+                      pi["model.radiation_damping"])
+    n_sea = len(QUANTITIES) + len(BASIS_QUANTITIES) * n_basis
+    kb_v = ca.vertcat(*kb) if n_basis else ca.SX(0, 1)
+    cols = {n: [] for n in OUT_NAMES}
     for i in range(n_st):
-        xi, wi = float(xs[i]), float(wq[i])
-        sea = sea_at(i)
-        if sea:   # the sea at the nominal earth point x_i (+ travel), by its slope beside it
-            zeta_nom = sum(sea["zeta"][1:], sea["zeta"][0])
-
-            def sea_zeta(xe_, zeta_nom=zeta_nom, slope=sea["slope"], xi=xi):
-                return zeta_nom + slope * (xe_ - xi)
+        if n_basis:
+            base = i_sea + n_basis + 2 + i * n_sea
+            sea_v = u[base:base + n_sea]
         else:
-            def sea_zeta(xe_):
-                return 0.0
-        h0 = (zz + (zeta_at(xi * c) + sea_zeta(xi * c)) - xi * s) / c
-        xe = xi * c - h0 * s
-        zeta_reg = zeta_at(xe)
-        zeta = zeta_reg + sea_zeta(xe)
-        h = (zz + zeta - xi * s) / c
-        qv, area, width, geo_hi = f_geo[i](h)
-        first = qv - h * area
-        r0 = zz - xi * s
-        h_cap = ca.fmin(h, float(tb.deck[i]) - 2.0 * dh)
-        q_c, a_c, b_c, geo_c = f_geo[i](h_cap)
+            sea_v = ca.SX(0, 1)
+        r = call_station(f_station, i, cst[i], glob, kap[i], bet[i], sea_v, kb_v)
+        for n in OUT_NAMES:
+            cols[n].append(r[n])
+    # per-station terms, summed mirror-pairwise (_pair_sum)
+    acc_terms = {"qz": cols["qz"], "qt": cols["qt"], "s0": cols["mp"],
+                 "s1": [float(xs[i]) * cols["mp"][i] for i in range(n_st)],
+                 "s2": [float(xs[i]) ** 2 * cols["mp"][i] for i in range(n_st)],
+                 "t_fluid": cols["t_fluid"], "i_t": cols["i_t"], "vol": cols["A"],
+                 "mom1": cols["S"]}
+    acc_terms = {n: [float(wq[i]) * v[i] for i in range(n_st)] for n, v in acc_terms.items()}
+    ends = {i: cols["mp"][i] * cols["w"][i] for i in (0, n_st - 1)}
 
-        def wave_k(kk, area=area, first=first, geo_hi=geo_hi, r0=r0, h_cap=h_cap, q_c=q_c,
-                   a_c=a_c, b_c=b_c, geo_c=geo_c):
-            """(decay e^{-k r0}, G, Smith factor) of the section for wave number kk: the one
-            place of the k-dependent wave terms (the regular wave's k, the sea's bases)."""
-            # Froude-Krylov depth attenuation: G = int int exp(-k cos(th) z) dA (moment series)
-            big_g = _series(area, first, geo_hi, -kk * c * zs, zs)
-            decay = ca.exp(-kk * r0)
-            # Smith factor of the section (contour average F1/b of e^{-k D},
-            # F1 = b e^{k'h} - k'G) for the orbital velocity; frozen at its deck-edge value
-            # once the deck is under water
-            f1 = b_c * ca.exp(kk * c * h_cap) - kk * c * _series(a_c, q_c - h_cap * a_c, geo_c,
-                                                                  -kk * c * zs, zs)
-            smith = _clamp(f1 / ca.fmax(b_c, b_floor), 0.0, ca.exp(kk * c * h_cap))
-            return decay, big_g, smith
+    def grad(name: str) -> list:
+        """d/d(Z, theta) of the weighted station sum of quantity `name` (station.py)."""
+        return [_pair_sum([float(wq[i]) * cols[f"d{name}_d{q}"][i] for i in range(n_st)])
+                for q in ("z", "th")]
 
-        decay, big_g, smith = wave_k(k)
-        f_b = -rho * g * area
-        f_fk = rho * g * k * zeta_reg * decay * big_g
-        psi = kc * xe - wph
-        v_w = amp * om * decay * smith * (ca.cos(mu) * ca.cos(psi) * s - ca.sin(psi) * c)
-        pos_i, posd_i = pos, posd
-        if sea:   # each basis m: the same terms at k = kappa_m (station_waves.py)
-            for mb in range(n_basis):
-                d_m, g_m, s_m = wave_k(kb[mb])
-                f_fk = f_fk + rho * g * kb[mb] * sea["zeta"][mb] * d_m * g_m
-                v_w = v_w + d_m * s_m * (sea["vx"][mb] * s - sea["vz"][mb] * c)
-            # the sea's inputs move in time: their rates join the directional derivative
-            # (h depends on the elevation through its total only: its rate on basis 0)
-            pos_i = ca.vertcat(pos, sea["zeta"][0], sea["slope"], *sea["vz"], *sea["vx"])
-            posd_i = ca.vertcat(posd, sea["zeta_rate"], sea["slope_rate"], *sea["vz_rate"],
-                                *sea["vx_rate"])
-        mp_inf = f_am[i](_clamp(h, ha_lo, ha_hi))
-        mprime = mp_inf * kap[i]
-        bprime = mp_inf * bet[i] * pi["model.radiation_damping"]
-        w_rel = zd * c - xi * thd + speed * s - v_w
-        mdot = ca.jtimes(mprime, pos_i, posd_i)
-        vdot = ca.jtimes(v_w, pos_i, posd_i)
-        hdot = ca.jtimes(h, pos_i, posd_i)
-        f_m = -(mprime * (-zd * thd * s + speed * c * thd - vdot) + w_rel * mdot) \
-            - bprime * w_rel
-        for key, val in (("qz", f_b + f_fk + c * f_m),
-                         ("qt", rho * g * (xi * c * area + s * first) - xi * c * f_fk
-                          - xi * f_m + speed * mprime * w_rel),
-                         ("s0", mprime), ("s1", xi * mprime), ("s2", xi**2 * mprime),
-                         ("t_fluid", 0.5 * mprime * w_rel**2), ("i_t", width**3 / 12.0),
-                         ("vol", area), ("mom1", first)):
-            acc_terms[key].append(wi * val)
-        if i in (0, n_st - 1):
-            ends[i] = mprime * w_rel
-        for key, val in (("h", h), ("A", area), ("S", first), ("b", width), ("fB", f_b),
-                         ("fFK", f_fk), ("fm", f_m), ("mp", mprime), ("w", w_rel),
-                         ("hd", hdot), ("wdot", vdot)):
-            cols[key].append(val)
     qz, qt, s0, s1, s2, t_fluid, i_t, vol, mom1 = (_pair_sum(acc_terms[n]) for n in (
         "qz", "qt", "s0", "s1", "s2", "t_fluid", "i_t", "vol", "mom1"))
     # convective end terms (integration by parts of U d/dx (m' w))
@@ -554,11 +512,12 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     qz = qz + speed * c * (ends[n_st - 1] - ends[0])
     qt = qt - speed * (x1 * ends[n_st - 1] - x0 * ends[0])
     # energy-conserving form: + sum m' w sin(th) th' (heave) + grad_q T_fluid
-    eform = pi["model.added_mass.energy_form"]
-    grad_t = ca.gradient(t_fluid, ca.vertcat(zz, th))
-    qz = qz + eform * (s * thd * sum(wq[i] * cols["mp"][i] * cols["w"][i] for i in range(n_st))
-                       + grad_t[0])
-    qt = qt + eform * grad_t[1]
+    if opt.energy_form:
+        eform = pi["model.added_mass.energy_form"]
+        grad_t = grad("T")
+        qz = qz + eform * (s * thd * sum(wq[i] * cols["mp"][i] * cols["w"][i]
+                                         for i in range(n_st)) + grad_t[0])
+        qt = qt + eform * grad_t[1]
     # weight and rigid-body centripetal term
     x_g = xg * c + zg * s
     qz = qz + m * g + m * (zg * c - xg * s) * thd**2
@@ -574,13 +533,17 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     # differs from the exact-offsets gm0 by the spline error of b = Q'', < 0.5 %)
     u_def = np.array([v.start for v in inputs])
     u_def[[1, 2]] = 0.0
-    gm_ref = float(ca.Function("nl_gm", [x, u], [gm_t])(np.zeros(7), u_def))
+    p_def = np.array([v.start for v in params])
+    gm_ref = float(ca.Function("nl_gm", [x, u, p], [gm_t])(np.zeros(7), u_def, p_def))
     dgm = pi["model.roll.wave_gm"] * (gm_t - gm_ref)
     phc = _clamp(ph, -phi_max, phi_max)
     pot = 0.5 * (f_pi(phc) + f_pi(-phc))     # exactly even: GZ(0) = 0 to the last bit
     gz = ca.jacobian(pot, ph)
-    v_c = m * g * dgm * (1 - ca.cos(ph))
-    grad_c = ca.gradient(v_c, ca.vertcat(zz, th))
+    # gradient of the GM potential m g dgm (1 - cos phi) from the stations' partials
+    d_it, d_vol, d_mom = grad("I"), grad("A"), grad("S")
+    grad_c = [m * g * (1 - ca.cos(ph)) * pi["model.roll.wave_gm"]
+              * ((d_it[j] - d_mom[j]) / vol - (i_t - mom1) * d_vol[j] / vol**2)
+              for j in range(2)]
     qz = qz - grad_c[0] + ui["force.external.z"]
     qt = qt - grad_c[1] + ui["force.external.m"]
     k_roll = -m * g * (gz + dgm * ca.sin(ph)) - pi["model.roll_damping.linear"] * phd \
@@ -698,6 +661,9 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
                              speed=np.array([0.0]), rao=np.zeros((1, 1, 1, 6), dtype=complex))
     info = {
         "model": "nonlinear heave-pitch-roll (Chu 1963 strip method, GZ roll)",
+        # not stiff (no radiation states) and costly to evaluate: the linearly implicit
+        # ROS2 W-method, 2 evaluations a step (fmu_src/sk_integrator.h, timedomain.py)
+        "integrator": "ros2",
         "database": hull.name,
         "source": getattr(hull, "source", ""),
         "points": {},
@@ -739,7 +705,8 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     for f in dataclasses.fields(SymbolicModel):
         values.setdefault(f.name, None)
     sm = SymbolicModel(**values)
-    return NonlinearModel(model=sm, tables=tb, strips=strips, energy=energy, info=info)
+    return NonlinearModel(model=sm, tables=tb, strips=strips, energy=energy, info=info,
+                          station=f_station, station_constants=cst)
 
 
 def build_nonlinear_model(hull, options: NonlinearOptions | None = None) -> SymbolicModel:

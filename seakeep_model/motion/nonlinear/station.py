@@ -1,0 +1,204 @@
+"""One strip of the nonlinear model as one CasADi Function, written once, called per station.
+
+model.py's physics per station (its docstring: local immersion, buoyancy, Froude-Krylov with
+the Smith effect, apparent mass in momentum form, radiation damping, and the irregular sea's
+basis terms) is built here as the SX Function `station(i, cst, glob, kap, bet, sea, kb)` and
+called for every station as a CasADi call node (never inlined). The generated C then holds
+the strip's code once and a loop of calls, instead of S unrolled copies: for 40 stations the
+unrolled ODE was ~30 MB of C that took ~15 minutes to compile and ran at about one
+instruction per cycle (instruction-cache misses). The station index selects the station's
+rows of the shared immersion tables (lookup.station_cubic_splines); the station constants
+come in `cst`.
+
+Inputs (all scalars or column vectors):
+* i: station index (integer valued).
+* cst (cst_size): x_i (m), the fully submerged area a_full_i (m^2), the deck cap h_cap_i (m:
+  the deck-edge immersion less two grid steps) and the section at the cap: Q, A, b and the
+  higher moments M_n / n!, n >= 2 (the Smith factor is frozen at its deck-edge value above
+  the cap).
+* glob (GLOB_SIZE, the same for every station): Z, Z', cos(theta), sin(theta), theta', the
+  wave phase, U, the regular wave's a, w, k, k cos(mu), cos(mu), w_e, and the radiation
+  damping switch.
+* kap, bet: the station's added-mass and damping scale factors at the representative
+  frequency (model.py).
+* sea (n_sea = len(QUANTITIES) + len(BASIS_QUANTITIES) M) and kb (M): the station's
+  irregular-sea inputs and the basis wave numbers (absent when M = 0).
+
+Outputs, OUT_NAMES in order: the station's generalized-force terms and the columns of
+model.py, plus the partial derivatives of the fluid kinetic energy (only when built with
+the energy form), the waterline inertia, the area and the first moment with respect to Z
+and theta, which the outer model needs for its energy-form and GM-potential gradients
+(computed here so that the ODE itself needs no derivative through the call; only the Newton
+Jacobian differentiates through it, with CasADi's forward derivative of this Function).
+
+Against the unrolled form (before this module), two things changed, both exact in the
+quantities: the Smith factor below the cap uses the same moment series as the Froude-Krylov
+G (it did already, through a second table lookup at min(h, cap) = h), and above the cap its
+frozen section values are constants of the station; the time derivatives use d/dt cos =
+-sin theta', d/dt sin = cos theta' on cos and sin as inputs. Results agree with the
+unrolled model to rounding (tests/test_nonlinear_station.py).
+"""
+
+from __future__ import annotations
+
+import casadi as ca
+import numpy as np
+
+from seakeep_model.motion.nonlinear.station_waves import BASIS_QUANTITIES, QUANTITIES
+
+GLOB_NAMES = ("Z", "Zd", "c", "s", "thd", "wph", "U", "amp", "om", "k", "kc", "cosmu",
+              "omega_e", "rad_on")
+GLOB_SIZE = len(GLOB_NAMES)
+OUT_NAMES = ("qz", "qt", "mp", "t_fluid", "i_t", "A", "S", "h", "b", "fB", "fFK", "fm", "w",
+             "hd", "wdot", "dT_dz", "dT_dth", "dI_dz", "dI_dth", "dA_dz", "dA_dth", "dS_dz",
+             "dS_dth")
+
+
+def cst_size(n_higher: int) -> int:
+    """Length of a station's constant vector with n_higher higher moments M_2.."""
+    return 6 + n_higher
+
+
+def _clamp(v, lo, hi):
+    return ca.fmin(ca.fmax(v, lo), hi)
+
+
+def series(area, first, scaled: list, kz, zs: float):
+    """G = int int e^{-k' z} dA = sum_n (kz)^n / n! M_n, kz = -k' z_scale, from the area, the
+    first moment and the higher nondimensional moments M_2.. (tables.py) already divided by
+    n! (`scaled`, as the tables store them), by Horner's rule (two operations a term)."""
+    total = 0.0
+    for m_n in reversed(scaled):
+        total = m_n + kz * total
+    return area + kz * (first / zs + kz * total)
+
+
+def station_function(f_section: ca.Function, f_am: ca.Function, *, n_higher: int,
+                     n_basis: int, rho: float, g: float, zs: float, b_floor: float,
+                     h_am: tuple[float, float], energy_form: bool) -> ca.Function:
+    """The SX Function of one strip (module docstring).
+
+    f_section(i, a_full, h) -> (Q, A, b, [M_n / n!, n >= 2]): station i's section at
+    immersion h;
+    f_am(i, h) -> a33_inf; n_higher: number of M_2..; zs: the moments' z scale (m);
+    b_floor: width below which the Smith factor is not used (m); h_am: the added-mass grid's
+    range (m); energy_form: compute the partials of the fluid kinetic energy (dT_dz,
+    dT_dth; 0 otherwise: they cost ~40 % of the strip, through the orbital velocity's
+    gradient, and only the energy-conserving form needs them).
+    """
+    i = ca.SX.sym("i")
+    cst = ca.SX.sym("cst", cst_size(n_higher))
+    glob = ca.SX.sym("glob", GLOB_SIZE)
+    kap, bet = ca.SX.sym("kap"), ca.SX.sym("bet")
+    n_sea = len(QUANTITIES) + len(BASIS_QUANTITIES) * n_basis
+    sea_v = ca.SX.sym("sea", n_sea if n_basis else 0)
+    kb = ca.SX.sym("kb", n_basis)
+    xi, a_full, cap, q_cap, a_cap, b_cap = (cst[j] for j in range(6))
+    geo_cap = [cst[6 + j] for j in range(n_higher)]
+    zz, zd, c, s, thd, wph, speed, amp, om, k, kc, cosmu, omega_e, rad_on = (
+        glob[j] for j in range(GLOB_SIZE))
+
+    def zeta_at(xe):
+        return amp * ca.cos(kc * xe - wph)
+
+    sea = {}
+    if n_basis:
+        sea = {q: sea_v[j] for j, q in enumerate(QUANTITIES)}
+        for j, q in enumerate(BASIS_QUANTITIES):
+            sea[q] = [sea_v[len(QUANTITIES) + len(BASIS_QUANTITIES) * m + j]
+                      for m in range(n_basis)]
+        zeta_nom = sum(sea["zeta"][1:], sea["zeta"][0])
+
+        def sea_zeta(xe_):
+            return zeta_nom + sea["slope"] * (xe_ - xi)
+    else:
+        def sea_zeta(xe_):
+            return 0.0
+
+    # the local surface: one fixed-point pass of Chu's (7)+(8), then the immersion
+    h0 = (zz + (zeta_at(xi * c) + sea_zeta(xi * c)) - xi * s) / c
+    xe = xi * c - h0 * s
+    zeta_reg = zeta_at(xe)
+    h = (zz + (zeta_reg + sea_zeta(xe)) - xi * s) / c
+    sec = f_section(i, a_full, h)
+    qv, area, width = sec[0], sec[1], sec[2]
+    geo_hi = [sec[3][j] for j in range(n_higher)]
+    first = qv - h * area
+    r0 = zz - xi * s
+    capped = h > cap
+    first_cap = q_cap - cap * a_cap
+
+    def wave_k(kk):
+        """(decay e^{-k r0}, G, Smith factor) of the section for wave number kk: the one
+        place of the k-dependent wave terms (the regular wave's k, the sea's bases)."""
+        kz = -kk * c * zs
+        big_g = series(area, first, geo_hi, kz, zs)   # int int exp(-k cos(th) z) dA
+        decay = ca.exp(-kk * r0)
+        # Smith factor: contour average F1/b of e^{-k D}, F1 = b e^{k'h} - k'G; frozen at
+        # its deck-edge value once the deck is under water
+        e_live = ca.exp(kk * c * h)
+        live = _clamp((width * e_live - kk * c * big_g) / ca.fmax(width, b_floor), 0.0, e_live)
+        e_cap = ca.exp(kk * c * cap)
+        frozen = _clamp((b_cap * e_cap - kk * c * series(a_cap, first_cap, geo_cap, kz, zs))
+                        / ca.fmax(b_cap, b_floor), 0.0, e_cap)
+        return decay, big_g, ca.if_else(capped, frozen, live)
+
+    decay, big_g, smith = wave_k(k)
+    f_b = -rho * g * area
+    f_fk = rho * g * k * zeta_reg * decay * big_g
+    psi = kc * xe - wph
+    v_w = amp * om * decay * smith * (cosmu * ca.cos(psi) * s - ca.sin(psi) * c)
+    pos = [zz, c, s, wph]
+    posd = [zd, -s * thd, c * thd, omega_e]
+    if n_basis:   # each basis m: the same terms at k = kappa_m (station_waves.py)
+        for mb in range(n_basis):
+            d_m, g_m, s_m = wave_k(kb[mb])
+            f_fk = f_fk + rho * g * kb[mb] * sea["zeta"][mb] * d_m * g_m
+            v_w = v_w + d_m * s_m * (sea["vx"][mb] * s - sea["vz"][mb] * c)
+        # the sea's inputs move in time: their rates join the directional derivative
+        # (h depends on the elevation through its total only: its rate on basis 0)
+        pos += [sea["zeta"][0], sea["slope"], *sea["vz"], *sea["vx"]]
+        posd += [sea["zeta_rate"], sea["slope_rate"], *sea["vz_rate"], *sea["vx_rate"]]
+    pos_v, posd_v = ca.vertcat(*pos), ca.vertcat(*posd)
+    mp_inf = f_am(i, _clamp(h, h_am[0], h_am[1]))
+    mprime = mp_inf * kap
+    bprime = mp_inf * bet * rad_on
+    w_rel = zd * c - xi * thd + speed * s - v_w
+    mdot = ca.jtimes(mprime, pos_v, posd_v)
+    vdot = ca.jtimes(v_w, pos_v, posd_v)
+    hdot = ca.jtimes(h, pos_v, posd_v)
+    f_m = -(mprime * (-zd * thd * s + speed * c * thd - vdot) + w_rel * mdot) - bprime * w_rel
+    qz = f_b + f_fk + c * f_m
+    qt = rho * g * (xi * c * area + s * first) - xi * c * f_fk - xi * f_m + speed * mprime * w_rel
+    t_fluid = 0.5 * mprime * w_rel**2
+    i_t = width**3 / 12.0
+    # partials w.r.t. (Z, theta) of the quantities the outer model differentiates
+    quantities = ca.vertcat(t_fluid, i_t, area, first) if energy_form else \
+        ca.vertcat(i_t, area, first)
+    jac = ca.jacobian(quantities, ca.vertcat(zz, c, s))
+    d_th = jac[:, 1] * (-s) + jac[:, 2] * c
+    partials = [v for j in range(quantities.numel()) for v in (jac[j, 0], d_th[j])]
+    if not energy_form:
+        partials = [ca.SX(0.0), ca.SX(0.0)] + partials
+    outs = [qz, qt, mprime, t_fluid, i_t, area, first, h, width, f_b, f_fk, f_m, w_rel, hdot,
+            vdot, *partials]
+    return ca.Function("nl_station", [i, cst, glob, kap, bet, sea_v, kb], [ca.vertcat(*outs)],
+                       ["i", "cst", "glob", "kap", "bet", "sea", "kb"], ["r"], {"cse": True})
+
+
+def station_constants(f_section: ca.Function, xs: np.ndarray, a_full: np.ndarray,
+                      caps: np.ndarray) -> np.ndarray:
+    """(S, cst_size) constant vectors: x_i, a_full_i, cap_i and the section at the cap."""
+    rows = []
+    for i, (xi, af, cap) in enumerate(zip(xs, a_full, caps, strict=True)):
+        q, a, b, hi = (np.asarray(v, dtype=float).ravel() for v in f_section(i, af, cap))
+        rows.append(np.concatenate([[xi, af, cap], q, a, b, hi]))
+    return np.array(rows)
+
+
+def call_station(f_station: ca.Function, i: int, cst_row: np.ndarray, glob, kap, bet, sea,
+                 kb) -> dict:
+    """{OUT_NAMES: SX} of station i as a call node (not inlined)."""
+    args = [ca.SX(float(i)), ca.SX(ca.DM(cst_row)), glob, kap, bet, ca.SX(sea), ca.SX(kb)]
+    r = f_station.call(args, False, True)[0]
+    return {n: r[j] for j, n in enumerate(OUT_NAMES)}
