@@ -390,7 +390,10 @@ int sk_ros2_step(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, double t,
         s->w_valid = 1;
         s->w_age = 0;
     }
-    if (!s->lu_valid || s->lu_gh != gh)                 /* I - gamma h W, same W */
+    /* I - gamma h W with the same W when h changes: not when it changes by rounding only
+     * (an importer's t_{n+1} - t_n varies by an ulp): the factors of gh' are those of the W'
+     * = (gh' / gh) W, and order 2 holds for any W */
+    if (!s->lu_valid || fabs(s->lu_gh - gh) > 1e-10 * gh)
         if (factorise(s, gh)) return 3;
     if (rhs(ctx, t, x, f)) return 2;
     s->n_rhs++;

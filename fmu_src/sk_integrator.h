@@ -86,7 +86,8 @@ double sk_sdirk_stage_interval(double h);
  * treated as a state whose row and column W leaves out), L-stable for W the exact Jacobian.
  * W = J(t_k, x_k) at the start of an earlier step k, evaluated at the first step, after
  * sk_sdirk_invalidate, and when w_max_age steps old; the factors of I - gamma h W (the same
- * sparse LU as SDIRK2's) are refreshed with it and when h changes.  Returns 0 on success
+ * sparse LU as SDIRK2's) are refreshed with it and when h changes by more than 1e-10
+ * relative (not for the rounding of an importer's steps).  Returns 0 on success
  * (x advanced), 2 if the rhs or Jacobian failed, 3 if I - gamma h W is singular, 4 if the
  * model gave NaN or Inf (x unchanged but for 0). */
 int sk_ros2_step(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, double t, double h,

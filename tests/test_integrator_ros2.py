@@ -89,7 +89,9 @@ int main(int argc, char **argv)
     s.w_max_age = atoi(argv[3]);
     if (argc > 8) s.ros2_gamma = atof(argv[8]);
     for (i = 0; i < steps; i++) {
-        double hi = (alt && (i / alt) % 2) ? 0.5 * h : h;
+        /* alt > 0: h / 2 every other alt steps; alt < 0: h (1 + 4e-16), an ulp off */
+        double hi = (alt > 0 && (i / alt) % 2) ? 0.5 * h
+                  : (alt < 0 && (i / -alt) % 2) ? h * (1.0 + 4e-16) : h;
         if (inv && i % inv == inv - 1) sk_sdirk_invalidate(&s);
         rc = sk_ros2_step(&s, rhs, jac, NULL, t, hi, t + hi, y);
         if (rc) { printf("rc %d\n", rc); return 3; }
@@ -226,13 +228,18 @@ def test_c_step_equals_the_python_step_and_l_stability_in_c(harness):
 
 def test_w_policy_in_c(harness):
     """W is evaluated at the first step, every w_max_age steps and after sk_sdirk_invalidate;
-    a change of h refactorises I - gamma h W with the same W (no new Jacobian)."""
+    a change of h refactorises I - gamma h W with the same W (no new Jacobian), a change by
+    rounding does not."""
     _, st = harness(0, 0, 20, 0.01, 200, 30)   # invalidated before steps 29, 59, ..., 179
     # a new W before steps 0, 20, 29, 49, 59, 79, 89, 109, 119, 139, 149, 169, 179, 199
     assert st["jac"] == st["lu"] == 14
     _, st = harness(0, 0, 1000, 0.01, 200, 0, 25)     # h, h/2 alternating every 25 steps
     assert st["jac"] == 1 and st["lu"] == 8           # 7 changes of h: factorised again
     assert st["rhs"] == 400
+    # an importer's steps t_{n+1} - t_n differ by an ulp: no new factors (the factors of
+    # gamma h' W are those of a W' = (h' / h) W: still order 2)
+    _, st = harness(0, 0, 1000, 0.01, 200, 0, -25)
+    assert st["jac"] == st["lu"] == 1
 
 
 # ---- model.info["integrator"] -------------------------------------------------------------
@@ -313,6 +320,9 @@ def test_nonlinear_fmu_ros2_equals_python_and_counts(nonlinear):
     n = round(T_SIM / DT)
     assert st["steps"] == n and st["right-hand sides"] == 2 * n
     assert st["Jacobians"] == n // 20
+    # and factorised only then: FMPy's steps t_{n+1} - t_n differ by rounding, which does not
+    # refactorise (measured 473 factorisations for 40 Jacobians before that rule)
+    assert st["factorisations"] == st["Jacobians"]
     # one fill per step (the stage at t_n + h) and the start's: the t_n stage and the
     # outputs at t_n + h reuse the fill of the same time
     assert st["wave fills"] <= n + 2, st
