@@ -69,7 +69,7 @@ def _integrator_text(model) -> str:
 
     if model_integrator(model) == "ros2":
         return ("Co-Simulation steps with the linearly implicit W-method ROS2 (Verwer et al. "
-                "1999, gamma = 1 + 1/sqrt(2): order 2 for any matrix W, L-stable with the "
+                "1999, with gamma = 1 - 1/sqrt(2): order 2 for any matrix W, L-stable with the "
                 "exact Jacobian): two evaluations of the right-hand side per step, no "
                 "iteration, on the matrix I - gamma h W, W the exact Jacobian (sparse-ordered "
                 "LU) evaluated at the start of a step and kept for 20 steps, refactorised when "

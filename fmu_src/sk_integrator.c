@@ -52,7 +52,7 @@ int sk_sdirk_init(sk_sdirk *s, int n)
      * (>= 3 s), over which the nonlinear model's Jacobian (wetted hull) changes by a small
      * part; a Jacobian costs ~9 rhs there, so this adds ~0.45 rhs per step to the 2 */
     s->w_max_age = 20;
-    s->ros2_gamma = 1.70710678118654752440;   /* 1 + 1/sqrt(2) */
+    s->ros2_gamma = 0.29289321881345247560;   /* 1 - 1/sqrt(2): see sk_ros2_step */
     s->J = calloc(nn * nn, sizeof(double));
     s->M = calloc(nn * nn, sizeof(double));
     s->k1 = calloc(nn, sizeof(double));
@@ -364,7 +364,10 @@ int sk_sdirk_step(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, double t
  * + 1/(2 gamma^2) = 0).  Verwer et al. take 1 + 1/sqrt(2), for which R(z) >= 0 on the negative
  * axis (positivity of their photochemistry); 1 - 1/sqrt(2) gives, for the exact W, SDIRK2's
  * stability function, whose error on an oscillation, |R(i th) - e^{i th}| = 0.040 th^3, is 34
- * times smaller than the 1.36 th^3 of 1 + 1/sqrt(2) (th = w h). */
+ * times smaller than the 1.36 th^3 of 1 + 1/sqrt(2) (th = w h): with the larger root the
+ * nonlinear ship model at 0.05 s steps lost 1.6 % of its heave in a regular wave (Radau
+ * reference; 0.05 % with SDIRK2) and 7 % of a parametric-roll growth.  Hence the default
+ * 1 - 1/sqrt(2) (|R(-1e4)| = 5e-4: the stiff modes are still damped in one step). */
 
 /* out := (I - gh W)^{-1} b with the present factors (out may not alias b) */
 static void solve_into(sk_sdirk *s, const double *b, double *out)

@@ -45,9 +45,9 @@ typedef struct {
     int w_valid;                /* W = J valid (cleared by sk_sdirk_invalidate) */
     int w_max_age;              /* W is re-evaluated after this many steps (default 20) */
     int w_age;                  /* steps taken with the present W */
-    double ros2_gamma;          /* default 1 + 1/sqrt(2) (Verwer et al.); 1 - 1/sqrt(2) is
-                                 * L-stable too, with SDIRK2's stability function: a 34 times
-                                 * smaller error on an oscillation (see sk_integrator.c) */
+    double ros2_gamma;          /* default 1 - 1/sqrt(2): L-stable, SDIRK2's stability
+                                 * function, a 34 times smaller error on an oscillation than
+                                 * Verwer et al.'s 1 + 1/sqrt(2) (see sk_integrator.c) */
 } sk_sdirk;
 
 int sk_sdirk_init(sk_sdirk *s, int n);   /* 0 on success, -1 if out of memory */
@@ -76,7 +76,7 @@ void sk_sdirk_stage_times(double t, double h, double ts[2]);
 double sk_sdirk_stage_interval(double h);
 
 /* ROS2, the linearly implicit W-method of Verwer, Spee, Blom & Hundsdorfer (1999, SIAM J.
- * Sci. Comput. 20), gamma = ros2_gamma (default 1 + 1/sqrt(2)):
+ * Sci. Comput. 20), gamma = ros2_gamma (default 1 - 1/sqrt(2); they take 1 + 1/sqrt(2)):
  *     (I - gamma h W) k1 = f(t, x)
  *     (I - gamma h W) k2 = f(t_end, x + h k1) - 2 k1
  *     x <- x + 1.5 h k1 + 0.5 h k2

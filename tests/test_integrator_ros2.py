@@ -26,6 +26,7 @@ from nonlinear_helpers import shallow_wigley
 from seakeep_model.errors import SeakeepError
 from seakeep_model.motion.timedomain import (
     ROS2_GAMMA,
+    ROS2_GAMMA_VERWER,
     model_integrator,
     ros2_steps,
     simulate,
@@ -171,18 +172,18 @@ def harness(tmp_path_factory):
 # ---- order, L-stability, C = Python ------------------------------------------------------
 
 STEPS = (0.005, 0.0025, 0.00125)
-GAMMA_SMALL = 1.0 - 1.0 / math.sqrt(2.0)   # the other L-stable root (sk_integrator.c)
 
 
-@pytest.mark.parametrize("gamma", [ROS2_GAMMA, GAMMA_SMALL])
+@pytest.mark.parametrize("gamma", [ROS2_GAMMA, ROS2_GAMMA_VERWER])
 @pytest.mark.parametrize("w", ["exact", "zero", "stale"])
 def test_order_two_for_the_exact_and_for_a_wrong_W(w, gamma):
     """The global error at t = 2 s falls by ~4 per halving of h with the exact Jacobian AND
     with W = 0 (then ROS2 is Heun's explicit method) or the Jacobian of t = 0 kept for the
     whole run: order 2 does not depend on W. For both L-stable gammas. Measured ratios
     3.67-4.01 on these steps (the O(h^3) term makes them 4 (1 + O(h)); with the small gamma
-    and the exact W the h^2 term is 370 times smaller and the ratio still 3.3 at h = 0.01,
-    hence these small steps); [3.5, 4.5] separates order 2 from 1 (ratio 2) and 3 (ratio 8)."""
+    (the default) and the exact W the h^2 term is 370 times smaller and the ratio still 3.3
+    at h = 0.01, hence these small steps); [3.5, 4.5] separates order 2 from 1 (ratio 2) and
+    3 (ratio 8)."""
     err = [np.max(np.abs(python_ros2(h, w, gamma=gamma) - exact(T_END))) for h in STEPS]
     ratios = [err[i] / err[i + 1] for i in range(len(err) - 1)]
     assert all(3.5 < r < 4.5 for r in ratios), (err, ratios)
@@ -190,20 +191,22 @@ def test_order_two_for_the_exact_and_for_a_wrong_W(w, gamma):
     assert err[-1] > 1e-9
 
 
-def test_l_stable_with_the_exact_W_not_with_a_wrong_one():
-    """y' = lambda y, lambda h = -1e4, one step: with the exact W the result is
-    R(z) y0, R the stability function of ROS2 at z = lambda h: |R| ~ 8e-5, damped (R(-inf) =
-    0: L-stable; the trapezoidal rule would give R ~ -1, ringing). With W = 0 the method is
-    explicit and blows up (R = 1 + z + z^2/2 = 5e7)."""
+@pytest.mark.parametrize("gamma", [ROS2_GAMMA, ROS2_GAMMA_VERWER])
+def test_l_stable_with_the_exact_W_not_with_a_wrong_one(gamma):
+    """y' = lambda y, lambda h = -1e4, one step: with the exact W the result is R(z) y0, R the
+    stability function of ROS2 at z = lambda h: |R| = 4.8e-4 (gamma = 1 - 1/sqrt(2)) or 8.3e-5
+    (1 + 1/sqrt(2)), damped in one step (R(-inf) = 0: L-stable; the trapezoidal rule would give
+    R ~ -1, ringing). With W = 0 the method is explicit and blows up (R = 1 + z + z^2/2)."""
     h, z = 1.0, -1e4
     lam = z / h
-    r_exact = ros2_r(z, ROS2_GAMMA)
+    r_exact = ros2_r(z, gamma)
     y_exact = ros2_steps(lambda _k, _t, y: lam * y, lambda _k, _y: np.array([[lam]]),
-                         np.array([1.0]), np.array([0.0, h]))[-1, 0]
+                         np.array([1.0]), np.array([0.0, h]), gamma=gamma)[-1, 0]
     y_zero = ros2_steps(lambda _k, _t, y: lam * y, lambda _k, _y: np.zeros((1, 1)),
-                        np.array([1.0]), np.array([0.0, h]))[-1, 0]
-    assert y_exact == pytest.approx(r_exact, rel=1e-10)   # rounding of 1 - 1.5/g - ... ~ 1e-12
-    assert 0.0 < y_exact < 1e-4                            # damped 10^4 in one step, no sign flip
+                        np.array([1.0]), np.array([0.0, h]), gamma=gamma)[-1, 0]
+    # rounding: R is a difference of O(1/gamma^2) terms cancelling to 1e-4, ~1e-12 relative
+    assert y_exact == pytest.approx(r_exact, rel=1e-10)
+    assert abs(y_exact) < 1e-3                             # damped > 1000 in one step
     assert y_zero == pytest.approx(1.0 + z + z * z / 2.0, rel=1e-12)
 
 
@@ -218,10 +221,10 @@ def test_c_step_equals_the_python_step_and_l_stability_in_c(harness):
     assert st == {"steps": 200, "rhs": 400, "jac": 10, "lu": 10}   # 2 rhs/step, W every 20
     y_c, _ = harness(0, 1, 20, 0.01, 200)       # W = 0
     assert np.max(np.abs(y_c - python_ros2(0.01, "zero"))) < 1e-13
-    y_c, _ = harness(0, 0, 20, 0.01, 200, 0, 0, GAMMA_SMALL)
-    assert np.max(np.abs(y_c - python_ros2(0.01, gamma=GAMMA_SMALL))) < 1e-13
+    y_c, _ = harness(0, 0, 20, 0.01, 200, 0, 0, ROS2_GAMMA_VERWER)
+    assert np.max(np.abs(y_c - python_ros2(0.01, gamma=ROS2_GAMMA_VERWER))) < 1e-13
     y1, _ = harness(1, 0, 20, 1.0, 1)
-    assert 0.0 < y1[0] < 1e-4
+    assert y1[0] == pytest.approx(ros2_r(-1e4, ROS2_GAMMA), rel=1e-10)   # the C default
     y1, _ = harness(1, 1, 20, 1.0, 1)
     assert y1[0] > 1e7
 
@@ -307,12 +310,13 @@ def test_nonlinear_fmu_ros2_equals_python_and_counts(nonlinear):
     seas and the LUs differ by rounding, ~1e-15 of the 0.5 m heave per step);
     (2) 2 right-hand sides per step exactly, a Jacobian every 20 steps, and one wave fill per
     step (the fill at t_n + h is the next step's first stage, kept by time);
-    (3) SDIRK2 (Python) differs by ROS2's O(h^2) error: on an oscillation x' = i w x the local
-    error of ROS2 with gamma = 1 + 1/sqrt(2) is 1.36 (w h)^3, of SDIRK2 0.040 (w h)^3 (their
-    stability functions, computed below), so the difference is ROS2's error, 34 times SDIRK2's:
-    measured against Radau (rtol 1e-10), 1.6e-2 (ROS2) and 5e-4 (SDIRK2) of the heave amplitude
-    at h = 0.05 s; asserted between 3e-3 and 5e-2 of the amplitude, and 4 times smaller at
-    half the step (3 to 5: order 2 within the O(h^3) term)."""
+    (3) SDIRK2 (Python) differs by O(h^2): with gamma = 1 - 1/sqrt(2) and the exact W, ROS2 has
+    SDIRK2's stability function (local error 0.040 (w h)^3 on an oscillation, against 1.36
+    (w h)^3 for Verwer's 1 + 1/sqrt(2), computed below), so they differ only through the
+    nonlinear terms and the 20-step-old W. Measured against Radau (rtol 1e-10): errors 3.9e-4
+    (ROS2) and 5.3e-4 (SDIRK2) of the heave amplitude at h = 0.05 s, difference 2.0e-4
+    (1.6e-2 with gamma = 1 + 1/sqrt(2)); asserted between 1e-5 and 1e-3 of the amplitude, and
+    4 times smaller at half the step (measured 3.7; 3 to 5: order 2 within the O(h^3) term)."""
     model, path = nonlinear
     assert model_integrator(model) == "ros2"
     r, text, st = _run_fmu(path)
@@ -339,11 +343,11 @@ def test_nonlinear_fmu_ros2_equals_python_and_counts(nonlinear):
                         method=method)["motion.heave"].values
 
     diff = np.max(np.abs(sim(DT, "sdirk2") - heave))
-    assert 3e-3 * amp < diff < 5e-2 * amp, diff / amp
+    assert 1e-5 * amp < diff < 1e-3 * amp, diff / amp
     ratio = diff / np.max(np.abs(sim(DT / 2) - sim(DT / 2, "sdirk2")))
     assert 3.0 < ratio < 5.0, ratio
     th = 0.05
-    assert abs(ros2_r(1j * th, ROS2_GAMMA) - np.exp(1j * th)) / th**3 == pytest.approx(1.36,
-                                                                                     abs=0.01)
-    assert abs(ros2_r(1j * th, GAMMA_SMALL) - np.exp(1j * th)) / th**3 == pytest.approx(
+    assert abs(ros2_r(1j * th, ROS2_GAMMA_VERWER) - np.exp(1j * th)) / th**3 == pytest.approx(
+        1.36, abs=0.01)
+    assert abs(ros2_r(1j * th, ROS2_GAMMA) - np.exp(1j * th)) / th**3 == pytest.approx(
         0.0404, abs=0.001)

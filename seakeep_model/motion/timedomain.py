@@ -17,9 +17,11 @@ factorisation is kept from step to step while the speed is unchanged and Newton 
 within three iterations, and refreshed otherwise. This is the scheme the FMU's C runtime
 uses.
 
-"ros2": the linearly implicit W-method of Verwer, Spee, Blom & Hundsdorfer (1999, SIAM J.
-Sci. Comput. 20), gamma = 1 + 1/sqrt(2), for models with an expensive right-hand side (the
-nonlinear heave-pitch-roll model): two evaluations of f per step, no iteration,
+"ros2": the linearly implicit W-method ROS2 of Verwer, Spee, Blom & Hundsdorfer (1999, SIAM
+J. Sci. Comput. 20) with gamma = 1 - 1/sqrt(2) (`ROS2_GAMMA`; they take the other L-stable root
+1 + 1/sqrt(2), whose error on an oscillation is 34 times larger), for models with an expensive
+right-hand side (the nonlinear heave-pitch-roll model): two evaluations of f per step, no
+iteration,
 
     (I - gamma h W) k1 = f(t_n, x_n)
     (I - gamma h W) k2 = f(t_n + h, x_n + h k1) - 2 k1
@@ -58,7 +60,12 @@ from seakeep_model.errors import SeakeepError
 from seakeep_model.motion.excitation import component_arrays, excitation_force, wave_elevation
 
 GAMMA = 1.0 - 1.0 / np.sqrt(2.0)
-ROS2_GAMMA = 1.0 + 1.0 / np.sqrt(2.0)
+# ROS2's gamma: 1 - 1/sqrt(2), the smaller of the two roots of gamma^2 - 2 gamma + 1/2 = 0 that
+# make it L-stable; its stability function is SDIRK2's, with a 34 times smaller error on an
+# oscillation than Verwer et al.'s 1 + 1/sqrt(2) (chosen there for positivity), which loses 1-7 %
+# of the heave and parametric-roll growth at 0.05 s steps (fmu_src/sk_integrator.c)
+ROS2_GAMMA = 1.0 - 1.0 / np.sqrt(2.0)
+ROS2_GAMMA_VERWER = 1.0 + 1.0 / np.sqrt(2.0)
 # ROS2's W is re-evaluated after this many steps (fmu_src/sk_integrator.c, w_max_age: 1 s at
 # 0.05 s steps, a fraction of a wave period, ~0.45 rhs per step for the nonlinear model)
 ROS2_W_MAX_AGE = 20
@@ -307,9 +314,9 @@ def ros2_steps(f, jac, x, times, w_max_age: int = ROS2_W_MAX_AGE,
     """ROS2 over the grid `times` (constant step) from x: f(step, t, x) -> dx/dt with the
     inputs of times[step] (stage 1) or times[step + 1] (stage 2), jac(step, x) -> W at the
     start of `step`. W is re-evaluated at the first step, after `w_max_age` steps and where
-    refresh(step) is true. gamma: 1 + 1/sqrt(2) (Verwer et al., the FMU's default) or
-    1 - 1/sqrt(2) (L-stable too, SDIRK2's stability function). Returns the (len(times), nx)
-    states. The FMU's arithmetic (sk_ros2_step), to the rounding of the LU."""
+    refresh(step) is true. gamma: 1 - 1/sqrt(2) (the FMU's, SDIRK2's stability function) or
+    1 + 1/sqrt(2) (Verwer et al.'s; L-stable too). Returns the (len(times), nx) states. The
+    FMU's arithmetic (sk_ros2_step), to the rounding of the LU."""
     h = times[1] - times[0]
     out = np.empty((len(times), len(x)))
     out[0] = x
