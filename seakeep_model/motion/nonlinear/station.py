@@ -31,12 +31,17 @@ and theta, which the outer model needs for its energy-form and GM-potential grad
 (computed here so that the ODE itself needs no derivative through the call; only the Newton
 Jacobian differentiates through it, with CasADi's forward derivative of this Function).
 
-Against the unrolled form (before this module), two things changed, both exact in the
+Against the unrolled form (before this module), these changed, all exact in the
 quantities: the Smith factor below the cap uses the same moment series as the Froude-Krylov
-G (it did already, through a second table lookup at min(h, cap) = h), and above the cap its
-frozen section values are constants of the station; the time derivatives use d/dt cos =
--sin theta', d/dt sin = cos theta' on cos and sin as inputs. Results agree with the
-unrolled model to rounding (tests/test_nonlinear_station.py).
+G (it did already, through a second table lookup at min(h, cap) = h); above the cap its
+frozen section values are constants of the station, and the frozen factors are computed in
+a CasADi Switch (`_frozen_smith`) only while the deck is under water (an SX if_else
+evaluates both cases: they were a quarter of the strip); the series is Horner's rule on
+moments divided by n!; the time derivatives use d/dt cos = -sin theta', d/dt sin =
+cos theta' on cos and sin as inputs. The ODE, its Jacobian and the outputs agree with the
+unrolled model to 1e-13, 4e-13 and 3e-10 relative (rounding; measured at random states).
+Cost: ~1 800 SX operations a strip with 5 sea bases (~7 300 machine instructions with the
+two table lookups and 12 exp; the unrolled form was ~4 240 operations a station).
 """
 
 from __future__ import annotations
@@ -71,6 +76,33 @@ def series(area, first, scaled: list, kz, zs: float):
     for m_n in reversed(scaled):
         total = m_n + kz * total
     return area + kz * (first / zs + kz * total)
+
+
+def _smith(kc_, width, h, big_g, b_floor: float):
+    """Smith factor of a section: the contour average F1/b of e^{-k D}, F1 = b e^{k'h} -
+    k'G (k' = k cos(theta) = kc_, G its depth integral), clamped to [0, e^{k'h}]."""
+    e_top = ca.exp(kc_ * h)
+    return _clamp((width * e_top - kc_ * big_g) / ca.fmax(width, b_floor), 0.0, e_top)
+
+
+def _frozen_smith(n_k: int, n_higher: int, zs: float, b_floor: float) -> ca.Function:
+    """(flag, cos(theta), wave numbers (n_k), section at the cap [Q, A, b, h_cap, M_n/n!])
+    -> the n_k Smith factors of the section at the cap, or zeros when flag = 0: a CasADi
+    Switch in an MX Function, so that the generated code evaluates only the case taken
+    (an SX conditional evaluates both; the frozen factors cost a quarter of the strip)."""
+    c, kv = ca.SX.sym("c"), ca.SX.sym("k", n_k)
+    cap_v = ca.SX.sym("cap", 4 + n_higher)
+    q_cap, a_cap, b_cap, cap = (cap_v[j] for j in range(4))
+    higher = [cap_v[4 + j] for j in range(n_higher)]
+    first_cap = q_cap - cap * a_cap
+    vals = [_smith(kv[m] * c, b_cap, cap, series(a_cap, first_cap, higher, -kv[m] * c * zs, zs),
+                   b_floor) for m in range(n_k)]
+    f_on = ca.Function("nl_smith_cap_on", [c, kv, cap_v], [ca.vertcat(*vals)])
+    f_off = ca.Function("nl_smith_cap_off", [c, kv, cap_v], [ca.SX.zeros(n_k)])
+    switch = ca.Function.conditional("nl_smith_cap_switch", [f_off], f_on)
+    flag, cm, km, capm = (ca.MX.sym("flag"), ca.MX.sym("c"), ca.MX.sym("k", n_k),
+                          ca.MX.sym("cap", 4 + n_higher))
+    return ca.Function("nl_smith_cap", [flag, cm, km, capm], [switch(flag, cm, km, capm)])
 
 
 def station_function(f_section: ca.Function, f_am: ca.Function, *, n_higher: int,
@@ -126,24 +158,24 @@ def station_function(f_section: ca.Function, f_am: ca.Function, *, n_higher: int
     first = qv - h * area
     r0 = zz - xi * s
     capped = h > cap
-    first_cap = q_cap - cap * a_cap
+    # the Smith factors frozen at the deck edge, one per wave number, computed only while
+    # the deck is under water (a Switch: its other case is zeros)
+    kappas = [k] + [kb[mb] for mb in range(n_basis)]
+    frozen_all = _frozen_smith(len(kappas), n_higher, zs, b_floor).call(
+        [ca.if_else(capped, 1.0, 0.0), c, ca.vertcat(*kappas),
+         ca.vertcat(q_cap, a_cap, b_cap, cap, *geo_cap)], False, True)[0]
 
-    def wave_k(kk):
-        """(decay e^{-k r0}, G, Smith factor) of the section for wave number kk: the one
-        place of the k-dependent wave terms (the regular wave's k, the sea's bases)."""
+    def wave_k(kk, frozen):
+        """(decay e^{-k r0}, G, Smith factor) of the section for wave number kk (frozen: its
+        deck-edge Smith factor): the one place of the k-dependent wave terms (the regular
+        wave's k, the sea's bases)."""
         kz = -kk * c * zs
         big_g = series(area, first, geo_hi, kz, zs)   # int int exp(-k cos(th) z) dA
         decay = ca.exp(-kk * r0)
-        # Smith factor: contour average F1/b of e^{-k D}, F1 = b e^{k'h} - k'G; frozen at
-        # its deck-edge value once the deck is under water
-        e_live = ca.exp(kk * c * h)
-        live = _clamp((width * e_live - kk * c * big_g) / ca.fmax(width, b_floor), 0.0, e_live)
-        e_cap = ca.exp(kk * c * cap)
-        frozen = _clamp((b_cap * e_cap - kk * c * series(a_cap, first_cap, geo_cap, kz, zs))
-                        / ca.fmax(b_cap, b_floor), 0.0, e_cap)
-        return decay, big_g, ca.if_else(capped, frozen, live)
+        return decay, big_g, ca.if_else(capped, frozen, _smith(kk * c, width, h, big_g,
+                                                               b_floor))
 
-    decay, big_g, smith = wave_k(k)
+    decay, big_g, smith = wave_k(k, frozen_all[0])
     f_b = -rho * g * area
     f_fk = rho * g * k * zeta_reg * decay * big_g
     psi = kc * xe - wph
@@ -152,7 +184,7 @@ def station_function(f_section: ca.Function, f_am: ca.Function, *, n_higher: int
     posd = [zd, -s * thd, c * thd, omega_e]
     if n_basis:   # each basis m: the same terms at k = kappa_m (station_waves.py)
         for mb in range(n_basis):
-            d_m, g_m, s_m = wave_k(kb[mb])
+            d_m, g_m, s_m = wave_k(kb[mb], frozen_all[1 + mb])
             f_fk = f_fk + rho * g * kb[mb] * sea["zeta"][mb] * d_m * g_m
             v_w = v_w + d_m * s_m * (sea["vx"][mb] * s - sea["vz"][mb] * c)
         # the sea's inputs move in time: their rates join the directional derivative
