@@ -149,11 +149,16 @@ def report(n_stations: int = 40, sea_s: float = 600.0) -> dict:
             build_s = time.perf_counter() - t0
             cpu, rms = _drive(exe, sea_s)
             out[kind] = {"states": sym.nx, "inputs": sym.nu, "build_s": build_s, "cpu_s": cpu,
+                         "integrator": sym.info.get("integrator", "sdirk2"),
                          "realtime_factor": sea_s / cpu, "heave_rms_m": rms}
         out["station_fill_us"] = fill_cost_us(n_stations, tmp)
     steps = sea_s / STEP
     out["nonlinear_us_per_step"] = 1e6 * out["nonlinear"]["cpu_s"] / steps
-    out["station_fill_share"] = 2 * out["station_fill_us"] / out["nonlinear_us_per_step"]
+    # station fills per step: ROS2's stages are at the step's ends (the end's fill is the next
+    # step's start: one a step), SDIRK2's at t + gamma h and t + h (two)
+    out["station_fills_per_step"] = 1 if out["nonlinear"]["integrator"] == "ros2" else 2
+    out["station_fill_share"] = (out["station_fills_per_step"] * out["station_fill_us"]
+                                 / out["nonlinear_us_per_step"])
     out["nonlinear_over_linear_time"] = out["nonlinear"]["cpu_s"] / out["linear"]["cpu_s"]
     return out
 
@@ -168,7 +173,8 @@ def run(quick: bool = False) -> dict:
                      "nonlinear / linear FMU time": rep["nonlinear_over_linear_time"]}
     rep["goals"] = {label: GOAL}
     rep["notes"] = [f"nonlinear FMU {rep['nonlinear_us_per_step']:.1f} us per step, of which "
-                    f"the station sea (2 fills of {rep['station_fill_us']:.1f} us) "
+                    f"the station sea ({rep['station_fills_per_step']} fill(s) of "
+                    f"{rep['station_fill_us']:.1f} us) "
                     f"{100 * rep['station_fill_share']:.0f} %",
                     f"C driver, JONSWAP Hs 4 m Tp 10 s mu 150 deg, {rep['sea_s']:g} s of sea at "
                     f"{STEP} s steps; nonlinear {nl['states']} states, built in "

@@ -25,7 +25,8 @@ FMU_SPRING_DAMPING_RATIO = 0.1
 
 
 def model_from_hull(hull, progress: Callable[[str], None] | None = None,
-                    kind: str = "linear", spring_period_s: float = FMU_SPRING_PERIOD_S):
+                    kind: str = "linear", spring_period_s: float = FMU_SPRING_PERIOD_S,
+                    sea_basis: int | None = None):
     """The SymbolicModel of a hull.
 
     kind "linear": strip theory (seakeep_model.strip.build.hydro_database), the 6-DOF Cummins
@@ -34,22 +35,30 @@ def model_from_hull(hull, progress: Callable[[str], None] | None = None,
     seakeep_model.motion.nonlinear (one regular wave; its generated C is large, the build
     takes minutes). kind "combined": both in one FMU, switched by the Boolean parameter
     model.nonlinear (seakeep_model.motion.nonlinear.combine_with_linear; default linear).
+    sea_basis: the nonlinear model's number of basis wave numbers for the irregular sea
+    (NonlinearOptions.wave_basis; None: its default 5; 0: no internal sea, the regular-wave
+    inputs only, a smaller and faster model).
     """
     from seakeep_model.errors import SeakeepError
     from seakeep_model.hull import load_hull
 
     if kind not in MODELS:
         raise SeakeepError(f"model kind '{kind}': expected one of {', '.join(MODELS)}")
+    if sea_basis is not None and kind == "linear":
+        raise SeakeepError("sea_basis: the linear model has no station sea (nonlinear or "
+                           "combined only)")
     say = progress or (lambda _msg: None)
     if isinstance(hull, str | Path):
         say(f"loading hull {hull}")
         hull = load_hull(str(hull))
     nonlinear = None
     if kind in ("nonlinear", "combined"):
-        from seakeep_model.motion.nonlinear import build_nonlinear_model
+        from seakeep_model.motion.nonlinear import NonlinearOptions, build_nonlinear_model
 
         say(f"nonlinear heave-pitch-roll model of {hull.name} (immersion tables, CasADi)")
-        nonlinear = build_nonlinear_model(hull)
+        opt = NonlinearOptions() if sea_basis is None else NonlinearOptions(
+            wave_basis=int(sea_basis))
+        nonlinear = build_nonlinear_model(hull, opt)
         if kind == "nonlinear":
             return nonlinear
     from seakeep_model.strip.build import hydro_database
@@ -69,11 +78,12 @@ def model_from_hull(hull, progress: Callable[[str], None] | None = None,
 
 def build_from_hull(hull, out_path, fmi_version: int = 2,
                     progress: Callable[[str], None] | None = None, kind: str = "linear",
-                    spring_period_s: float = FMU_SPRING_PERIOD_S, **kwargs) -> Path:
+                    spring_period_s: float = FMU_SPRING_PERIOD_S, sea_basis: int | None = None,
+                    **kwargs) -> Path:
     """Build the .fmu of `hull` (built-in name such as "wigley", a hull file path, or a Hull);
-    kind "linear" or "nonlinear" (see model_from_hull); spring_period_s the default of
-    model.spring.period_s (0 = off); kwargs go to build_fmu."""
-    model = model_from_hull(hull, progress, kind, spring_period_s)
+    kind "linear", "nonlinear" or "combined" and sea_basis as in model_from_hull;
+    spring_period_s the default of model.spring.period_s (0 = off); kwargs go to build_fmu."""
+    model = model_from_hull(hull, progress, kind, spring_period_s, sea_basis)
     return build_fmu(model, out_path, fmi_version, progress=progress, **kwargs)
 
 

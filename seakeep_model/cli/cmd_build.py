@@ -26,9 +26,14 @@ def register(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--model", choices=("linear", "nonlinear", "combined"),
                         default="linear",
                         help="linear: 6-DOF Cummins model, regular and irregular seas "
-                             "(default); nonlinear: large-amplitude heave-pitch-roll in one "
-                             "regular wave (slow to compile); combined: both, switched by "
-                             "the parameter model.nonlinear")
+                             "(default); nonlinear: large-amplitude heave-pitch-roll with bow "
+                             "emergence, regular and irregular seas; combined: both, "
+                             "switched by the parameter model.nonlinear")
+    parser.add_argument("--sea-basis", type=int, default=None, metavar="M",
+                        help="nonlinear/combined: basis wave numbers of the irregular sea at "
+                             "the stations (default 5: <= 0.4 %% error of the depth "
+                             "attenuation for kD <= 3; 0 = regular-wave inputs only, a "
+                             "smaller, faster model; at most 16)")
     parser.add_argument("--spring-period", type=float, default=None, metavar="S",
                         help="default of model.spring.period_s, the weak surge/sway/yaw "
                              "spring that keeps a co-simulated ship from drifting (default "
@@ -67,13 +72,20 @@ def run(args: argparse.Namespace) -> int:
         if args.model != "linear":
             raise SeakeepError(f"--hydro with --model {args.model}: panel-code databases "
                                "feed the linear model only")
+        if args.sea_basis is not None:
+            raise SeakeepError("--sea-basis with --hydro: the linear model has no station "
+                               "sea")
         if not Path(args.hydro).exists():
             raise SeakeepError(f"--hydro {args.hydro}: no such file")
         path = build_from_hydro(args.hull, args.hydro, out, args.fmi, progress=progress,
                                 spring_period_s=spring, max_step=args.max_step)
     else:
+        if args.sea_basis is not None and args.model == "linear":
+            raise SeakeepError(f"--sea-basis {args.sea_basis}: only with --model nonlinear "
+                               "or combined (the linear model takes the sea directly)")
         path = build_from_hull(args.hull, out, args.fmi, progress=progress, kind=args.model,
-                               spring_period_s=spring, max_step=args.max_step)
+                               spring_period_s=spring, max_step=args.max_step,
+                               sea_basis=args.sea_basis)
     progress(f"done: {path} (FMI {args.fmi}.0)")
     print(path)
     return 0
