@@ -17,7 +17,7 @@ import casadi as ca
 import numpy as np
 
 from build_fmu.variables import ROLES, VariableTable
-from seakeep_model.motion.timedomain import model_integrator
+from seakeep_model.motion.timedomain import model_integrator, model_w_max_age
 
 # sk_model.integrator (fmu_src/sk_model.h) of each model.info["integrator"]
 _INTEGRATOR_C = {"sdirk2": "SK_INT_SDIRK2", "ros2": "SK_INT_ROS2"}
@@ -176,11 +176,38 @@ def event_functions(model) -> list:
     return funcs
 
 
+def has_out_ode(model) -> bool:
+    """Whether the FMU of `model` gets skm_out_ode (`out_ode_function`): ROS2 models."""
+    return model_integrator(model) == "ros2"
+
+
+def out_ode_function(model):
+    """skm_out_ode(x, u, p) -> (y, xdot): the outputs and the derivatives in one function, with
+    common-subexpression elimination across both (SX), so it costs about what out alone does
+    when the outputs hold the accelerations (the nonlinear model: 1747 operations against 1740
+    for out and 1444 for ode at 11 stations). The same operations as out and ode, so the same
+    values bit for bit. The FMU evaluates it for the outputs at a communication point and for
+    the next ROS2 step's first stage at that point (fmu_src/sk_instance.c, rhs_first_cb)."""
+    f, g = model.out, model.ode
+    sym = ca.SX if f.is_a("SXFunction") and g.is_a("SXFunction") else ca.MX
+    x, u, p = (sym.sym(n, f.size1_in(i)) for i, n in enumerate("xup"))
+    opts = {"cse": True} if sym is ca.SX else {}
+    w = ca.Function(PREFIX + "out_ode", [x, u, p],
+                    [ca.densify(f(x, u, p)), ca.densify(g(x, u, p))],
+                    ["x", "u", "p"], ["y", "xdot"], opts)
+    if sym is ca.MX:
+        try:
+            w = w.expand()
+        except RuntimeError:  # not expandable (e.g. external calls): keep the MX code
+            pass
+    return w
+
+
 def generate_casadi(model, directory: Path) -> None:
     """skm_casadi.c/.h with skm_ode, skm_out and the Jacobians skm_ode_jac_x/u/p,
-    skm_out_jac_x/u/p (dense outputs). SX functions are re-built with common-subexpression
-    elimination (identical operations, so identical results, ~30 % less code); other functions
-    are wrapped as MX and expanded if possible."""
+    skm_out_jac_x/u/p (dense outputs), and for ROS2 models skm_out_ode. SX functions are
+    re-built with common-subexpression elimination (identical operations, so identical
+    results, ~30 % less code); other functions are wrapped as MX and expanded if possible."""
     gen = ca.CodeGenerator("skm_casadi.c", {"with_header": True, "prefix": PREFIX,
                                             "with_export": False, "casadi_int": "long long int",
                                             "casadi_real": "double"})
@@ -199,6 +226,8 @@ def generate_casadi(model, directory: Path) -> None:
         gen.add(w)
     for w in event_functions(model):
         gen.add(w)
+    if has_out_ode(model):
+        gen.add(out_ode_function(model))
     cwd = Path.cwd()
     try:
         import os
@@ -253,12 +282,17 @@ def generate_model_data(model, table: VariableTable, model_name: str, token: str
     for name in _functions(model):
         lines.append(f"static const long long *{name}_sp(long long i) "
                      f"{{ return {PREFIX}{name}_sparsity_out(i); }}")
+    if has_out_ode(model):
+        lines.append(f"static const long long *out_ode_sp(long long i) "
+                     f"{{ return {PREFIX}out_ode_sparsity_out(i); }}")
     lines.extend(_event_arrays(model, table))
     if table.stations:
         lines.append(_array("STATION_X", station_layout(model, table)[0]))
     affine = affine_zero_parameters(model)
     lines.append(_array("AFFINE_ZERO", affine or (), "int"))
     roles = ", ".join(str(table.roles.get(r, -1)) for r in ROLES)
+    out_ode = (f"{{{PREFIX}out_ode, {PREFIX}out_ode_work, out_ode_sp}}" if has_out_ode(model)
+               else "{0, 0, 0}")
     excs = ", ".join(str(o) for o in table.excitation_offsets)
     lines.append(f"""
 const sk_model SK_MODEL = {{
@@ -276,7 +310,9 @@ const sk_model SK_MODEL = {{
     {-1 if affine is None else len(affine)}, AFFINE_ZERO,
 {_event_initializers(model, table)},
 {_station_initializers(model, table)},
-    .integrator = {_INTEGRATOR_C[model_integrator(model)]}
+    .integrator = {_INTEGRATOR_C[model_integrator(model)]},
+    .out_ode = {out_ode},
+    .w_max_age = {model_w_max_age(model)}
 }};
 """)
     if provides_derivatives(model):

@@ -149,7 +149,7 @@ sk_instance *sk_new(const sk_model *m, const char *name, int is_cs, sk_log_fn lo
 {
     sk_instance *s = calloc(1, sizeof *s);
     long long na = 0, nr = 0, ni = 0, nw = 0, a, r, i, w;
-    const sk_function *fns[5];
+    const sk_function *fns[6];
     int k;
     size_t nx = (size_t)(m->nx > 0 ? m->nx : 1);
     if (!s) return NULL;
@@ -166,7 +166,8 @@ sk_instance *sk_new(const sk_model *m, const char *name, int is_cs, sk_log_fn lo
     s->xdot_buf = calloc(nx, sizeof(double));
     fns[0] = &m->ode; fns[1] = &m->jac_x; fns[2] = &m->out;
     fns[3] = &m->events; fns[4] = &m->events_gated;    /* event counters: {0} when none */
-    for (k = 0; k < 5; k++) {
+    fns[5] = &m->out_ode;                              /* ROS2 models: {0} when none */
+    for (k = 0; k < 6; k++) {
         if (!fns[k]->work) continue;
         a = r = i = w = 0;
         fns[k]->work(&a, &r, &i, &w);
@@ -184,6 +185,7 @@ sk_instance *sk_new(const sk_model *m, const char *name, int is_cs, sk_log_fn lo
     strcpy(s->name, name ? name : "");
     /* one Newton iteration per stage when the model is affine (see sk_model.h) */
     sk_sdirk_set_affine(&s->sdirk, m->naffine_zero, m->affine_zero, s->v + OFF_P(m));
+    if (m->w_max_age > 0) s->sdirk.w_max_age = m->w_max_age;   /* else sk_sdirk_init's 20 */
     for (k = 0; k < m->nvars; k++) s->start_v[m->vars[k].offset] = m->vars[k].start;
     set_starts(s);
     return s;
@@ -276,6 +278,19 @@ static int call(sk_instance *s, const sk_function *f, const double *x, double *o
     return f->eval(s->arg, s->res, s->iw, s->w, 0);
 }
 
+/* out_ode (sk_model.h) at x and the present u, p: the outputs into y, xdot into dx */
+static int call_out_ode(sk_instance *s, const double *x, double *y, double *dx)
+{
+    const sk_model *m = s->m;
+    s->n_out_ode++;
+    s->arg[0] = x;
+    s->arg[1] = s->v + OFF_U(m);
+    s->arg[2] = s->v + OFF_P(m);
+    s->res[0] = y;
+    s->res[1] = dx;
+    return m->out_ode.eval(s->arg, s->res, s->iw, s->w, 0);
+}
+
 static int all_finite(const double *a, int n)
 {
     int i;
@@ -285,17 +300,26 @@ static int all_finite(const double *a, int n)
 
 /* internals and outputs at the current (time, x, u, p); s->dirty: 1 all stale, 2 outputs
  * current but not the derivatives (evaluated only when asked for: a co-simulation step
- * needs the outputs, and the derivatives cost one more evaluation of the model), 0 none */
+ * needs the outputs, and the derivatives cost one more evaluation of the model), 0 none.
+ * A model with out_ode (ROS2) gets both from it at once (dirty 0, or 2 if the derivatives
+ * are not finite: update() then evaluates and reports them), the derivatives being what the
+ * next ROS2 step's first stage needs at this point (rhs_first_cb). */
 static int update_outputs(sk_instance *s)
 {
     const sk_model *m = s->m;
+    int rc;
     if (s->dirty != 1) return SK_OK;
     fill(s, s->time);
-    if (call(s, &m->out, s->v, s->v + OFF_Y(m)))
-        return error(s, "model evaluation failed at t = %g s", s->time);
+    if (m->out_ode.eval) {
+        rc = call_out_ode(s, s->v + OFF_X(m), s->v + OFF_Y(m), s->v + OFF_DX(m));
+    } else {
+        s->n_out++;
+        rc = call(s, &m->out, s->v, s->v + OFF_Y(m));
+    }
+    if (rc) return error(s, "model evaluation failed at t = %g s", s->time);
     if (!all_finite(s->v + OFF_Y(m), m->ny))
         return error(s, "model evaluation gave NaN or Inf at t = %g s", s->time);
-    s->dirty = 2;
+    s->dirty = m->out_ode.eval && all_finite(s->v + OFF_DX(m), m->nx) ? 0 : 2;
     return SK_OK;
 }
 
@@ -306,8 +330,9 @@ static int update(sk_instance *s)
     int st;
     if (!s->dirty) return SK_OK;
     st = update_outputs(s);
-    if (st != SK_OK) return st;
+    if (st != SK_OK || !s->dirty) return st;   /* out_ode: the derivatives too */
     fill(s, s->time);
+    s->n_ode++;
     if (call(s, &m->ode, s->v + OFF_X(m), s->v + OFF_DX(m)))
         return error(s, "model evaluation failed at t = %g s", s->time);
     if (!all_finite(s->v + OFF_DX(m), m->nx))
@@ -320,7 +345,36 @@ static int rhs_cb(void *ctx, double t, const double *x, double *f)
 {
     sk_instance *s = ctx;
     fill(s, t);
+    s->n_ode++;
     return call(s, &s->m->ode, x, f);
+}
+
+/* ROS2's first stage f(t, x), x the instance's state (sk_ros2_step passes that pointer).
+ * With out_ode (sk_model.h) it is ALWAYS out_ode's xdot: taken from the cache when the
+ * instance's outputs and derivatives are current at this very point (dirty 0 at t = time:
+ * the outputs after the previous doStep, nothing set since), else evaluated, its outputs
+ * kept for the current point when it is one.  So a step's result does not depend on whether
+ * the outputs were asked for, bit for bit: no xdot of ode is mixed with one of out_ode. */
+static int rhs_first_cb(void *ctx, double t, const double *x, double *f)
+{
+    sk_instance *s = ctx;
+    const sk_model *m = s->m;
+    int here = t == s->time && x == s->v + OFF_X(m);
+    if (!m->out_ode.eval) return rhs_cb(ctx, t, x, f);
+    if (here && s->dirty == 0) {
+        memcpy(f, s->v + OFF_DX(m), (size_t)m->nx * sizeof(double));
+        s->n_cached_stage++;
+        return 0;
+    }
+    fill(s, t);
+    if (call_out_ode(s, x, s->v + OFF_Y(m), f)) { s->dirty = 1; return 1; }
+    if (here && all_finite(s->v + OFF_Y(m), m->ny) && all_finite(f, m->nx)) {
+        memcpy(s->v + OFF_DX(m), f, (size_t)m->nx * sizeof(double));
+        s->dirty = 0;
+    } else {
+        s->dirty = 1;      /* y holds the outputs of another point (a substep's start) */
+    }
+    return 0;
 }
 
 static int jac_cb(void *ctx, double t, const double *x, double *J)
@@ -580,7 +634,8 @@ static int advance(sk_instance *s, double ti, double sub, double tend)
                              role(s, SK_ROLE_SHIP_SPEED, 0.0));
     }
     if (ros2) {
-        rc = sk_ros2_step(&s->sdirk, rhs_cb, jac_cb, s, ti, sub, tend, s->v + OFF_X(s->m));
+        rc = sk_ros2_step(&s->sdirk, rhs_first_cb, rhs_cb, jac_cb, s, ti, sub, tend,
+                          s->v + OFF_X(s->m));
         te = tend;
     } else {
         double ts[2];
@@ -588,6 +643,7 @@ static int advance(sk_instance *s, double ti, double sub, double tend)
         sk_sdirk_stage_times(ti, sub, ts);
         te = ts[1];
     }
+    if (!rc) s->dirty = 1;   /* the state moved: the outputs and derivatives are stale */
     if (!rc && s->m->nev_flags > 0)     /* an accepted substep: sample the event flags */
         if (sample_events(s, te, 0) != SK_OK) return -1;
     return rc;
@@ -675,9 +731,10 @@ void sk_log_statistics(sk_instance *s)
 {
     const sk_sdirk *q = &s->sdirk;
     sk_log(s, SK_OK, "logAll", "integrator %s: %ld steps, %ld right-hand sides, %ld Jacobians, "
-           "%ld factorisations, %ld wave fills",
+           "%ld factorisations, %ld wave fills; model evaluations: %ld out_ode, %ld ode, "
+           "%ld out, %ld first stages from the out_ode cache",
            s->m->integrator == SK_INT_ROS2 ? "ROS2" : "SDIRK2", q->n_steps, q->n_rhs, q->n_jac,
-           q->n_lu, s->n_fill);
+           q->n_lu, s->n_fill, s->n_out_ode, s->n_ode, s->n_out, s->n_cached_stage);
 }
 
 /* ---- state save / restore ------------------------------------------------------------- */

@@ -42,10 +42,14 @@ typedef struct sk_instance {
     double *v;               /* the values, layout in sk_model.h */
     double *start_v;         /* start values (for reset) */
     double travel_ref, travel_t;   /* ship travel X(t) = travel_ref + U (t - travel_t) */
-    int dirty;               /* internals/outputs not yet evaluated at (time, x, u, p) */
+    int dirty;               /* 1: outputs and derivatives stale at (time, x, u, p); 2: the
+                              * outputs current, the derivatives not; 0: both current */
     int fill_valid;          /* the wave runtime's values in v are those of time fill_t */
     double fill_t;
     long n_fill;             /* statistics: fills computed (not kept from the same time) */
+    /* statistics: model evaluations by the runtime and the integrator callbacks (ode, out,
+     * out_ode: sk_model.h), and ROS2 first stages that took xdot from the out_ode cache */
+    long n_ode, n_out, n_out_ode, n_cached_stage;
     sk_sea sea;
 
     /* CasADi work memory (sized for the largest of ode, jac_x, out) */
@@ -89,7 +93,8 @@ int sk_get_derivatives(sk_instance *s, double *dx, size_t nx);
 int sk_do_step(sk_instance *s, double t, double h);
 
 /* Log (category logAll, when logging is on) the integrator's statistics since
- * instantiation: steps, right-hand sides, Jacobians, factorisations, wave fills.  Called by
+ * instantiation: steps, right-hand sides, Jacobians, factorisations, wave fills, then the
+ * model evaluations (out_ode, ode, out; ROS2 first stages served from the cache).  Called by
  * fmiTerminate. */
 void sk_log_statistics(sk_instance *s);
 

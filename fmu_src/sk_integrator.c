@@ -378,8 +378,8 @@ static void solve_into(sk_sdirk *s, const double *b, double *out)
     for (k = 0; k < n; k++) out[s->ord[k]] = s->c[k];
 }
 
-int sk_ros2_step(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, double t, double h,
-                 double t_end, double *x)
+int sk_ros2_step(sk_sdirk *s, sk_rhs_fn rhs0, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx,
+                 double t, double h, double t_end, double *x)
 {
     int n = s->n, i;
     double gh = s->ros2_gamma * h, *k1 = s->k1, *k2 = s->k2, *f = s->r, *Y = s->Y;
@@ -398,7 +398,7 @@ int sk_ros2_step(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, double t,
      * = (gh' / gh) W, and order 2 holds for any W */
     if (!s->lu_valid || fabs(s->lu_gh - gh) > 1e-10 * gh)
         if (factorise(s, gh)) return 3;
-    if (rhs(ctx, t, x, f)) return 2;
+    if (rhs0(ctx, t, x, f)) return 2;
     s->n_rhs++;
     solve_into(s, f, k1);
     for (i = 0; i < n; i++) Y[i] = x[i] + h * k1[i];

@@ -43,7 +43,8 @@ typedef struct {
     long n_exact;               /* statistics: stages solved by that one iteration */
     /* ROS2 (sk_ros2_step) shares this struct, its factors and statistics: J holds its W */
     int w_valid;                /* W = J valid (cleared by sk_sdirk_invalidate) */
-    int w_max_age;              /* W is re-evaluated after this many steps (default 20) */
+    int w_max_age;              /* W is re-evaluated after this many steps (default 20;
+                                 * the FMU sets sk_model.w_max_age) */
     int w_age;                  /* steps taken with the present W */
     double ros2_gamma;          /* default 1 - 1/sqrt(2): L-stable, SDIRK2's stability
                                  * function, a 34 times smaller error on an oscillation than
@@ -87,11 +88,13 @@ double sk_sdirk_stage_interval(double h);
  * W = J(t_k, x_k) at the start of an earlier step k, evaluated at the first step, after
  * sk_sdirk_invalidate, and when w_max_age steps old; the factors of I - gamma h W (the same
  * sparse LU as SDIRK2's) are refreshed with it and when h changes by more than 1e-10
- * relative (not for the rounding of an importer's steps).  Returns 0 on success
- * (x advanced), 2 if the rhs or Jacobian failed, 3 if I - gamma h W is singular, 4 if the
- * model gave NaN or Inf (x unchanged but for 0). */
-int sk_ros2_step(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, double t, double h,
-                 double t_end, double *x);
+ * relative (not for the rounding of an importer's steps).  rhs0 evaluates the first stage
+ * f(t, x), always called with the caller's x pointer (it may be rhs; the FMU's evaluates the
+ * outputs with it, or takes both from its cache of the communication point), rhs the second.
+ * Returns 0 on success (x advanced), 2 if the rhs or Jacobian failed, 3 if I - gamma h W is
+ * singular, 4 if the model gave NaN or Inf (x unchanged but for 0). */
+int sk_ros2_step(sk_sdirk *s, sk_rhs_fn rhs0, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx,
+                 double t, double h, double t_end, double *x);
 
 /* LU with partial pivoting of the row-major n x n matrix A, in place; -1 if singular. */
 int sk_lu_factor(int n, double *A, int *piv);

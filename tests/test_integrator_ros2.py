@@ -28,6 +28,7 @@ from seakeep_model.motion.timedomain import (
     ROS2_GAMMA,
     ROS2_GAMMA_VERWER,
     model_integrator,
+    model_w_max_age,
     ros2_steps,
     simulate,
 )
@@ -94,7 +95,7 @@ int main(int argc, char **argv)
         double hi = (alt > 0 && (i / alt) % 2) ? 0.5 * h
                   : (alt < 0 && (i / -alt) % 2) ? h * (1.0 + 4e-16) : h;
         if (inv && i % inv == inv - 1) sk_sdirk_invalidate(&s);
-        rc = sk_ros2_step(&s, rhs, jac, NULL, t, hi, t + hi, y);
+        rc = sk_ros2_step(&s, rhs, rhs, jac, NULL, t, hi, t + hi, y);
         if (rc) { printf("rc %d\n", rc); return 3; }
         t += hi;
     }
@@ -308,8 +309,9 @@ def test_nonlinear_fmu_ros2_equals_python_and_counts(nonlinear):
     (1) the FMU's ROS2 and the Python simulator's "ros2" (the model's default now) agree to
     1e-12 m (same equations, same W policy, the same arithmetic; the C and Python station
     seas and the LUs differ by rounding, ~1e-15 of the 0.5 m heave per step);
-    (2) 2 right-hand sides per step exactly, a Jacobian every 20 steps, and one wave fill per
-    step (the fill at t_n + h is the next step's first stage, kept by time);
+    (2) 2 right-hand sides per step exactly, a Jacobian every w_max_age (the model's, default
+    20) steps, and one wave fill per step (the fill at t_n + h is the next step's first stage,
+    kept by time);
     (3) SDIRK2 (Python) differs by O(h^2): with gamma = 1 - 1/sqrt(2) and the exact W, ROS2 has
     SDIRK2's stability function (local error 0.040 (w h)^3 on an oscillation, against 1.36
     (w h)^3 for Verwer's 1 + 1/sqrt(2), computed below), so they differ only through the
@@ -323,7 +325,8 @@ def test_nonlinear_fmu_ros2_equals_python_and_counts(nonlinear):
     assert text.startswith("integrator ROS2")
     n = round(T_SIM / DT)
     assert st["steps"] == n and st["right-hand sides"] == 2 * n
-    assert st["Jacobians"] == n // 20
+    age = model_w_max_age(model)   # the model's info["w_max_age"], default 20
+    assert st["Jacobians"] == -(-n // age)
     # and factorised only then: FMPy's steps t_{n+1} - t_n differ by rounding, which does not
     # refactorise (measured 473 factorisations for 40 Jacobians before that rule)
     assert st["factorisations"] == st["Jacobians"]

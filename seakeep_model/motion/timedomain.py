@@ -28,7 +28,8 @@ iteration,
     x_{n+1} = x_n + 1.5 h k1 + 0.5 h k2,
 
 order 2 for any W, L-stable for the exact Jacobian. W = ode_jac_x at the start of a step,
-kept for `ROS2_W_MAX_AGE` = 20 steps and re-evaluated then and when the speed changes: the
+kept for `model_w_max_age(model)` steps (model.info["w_max_age"], default `ROS2_W_MAX_AGE` =
+20) and re-evaluated then and when the speed changes: the
 policy and the arithmetic of the FMU's fmu_src/sk_integrator.c (sk_ros2_step), so the two
 agree to rounding. "radau" runs scipy.integrate.solve_ivp(method="Radau") with the CasADi
 Jacobian, as a tight-tolerance reference.
@@ -66,8 +67,8 @@ GAMMA = 1.0 - 1.0 / np.sqrt(2.0)
 # of the heave and parametric-roll growth at 0.05 s steps (fmu_src/sk_integrator.c)
 ROS2_GAMMA = 1.0 - 1.0 / np.sqrt(2.0)
 ROS2_GAMMA_VERWER = 1.0 + 1.0 / np.sqrt(2.0)
-# ROS2's W is re-evaluated after this many steps (fmu_src/sk_integrator.c, w_max_age: 1 s at
-# 0.05 s steps, a fraction of a wave period, ~0.45 rhs per step for the nonlinear model)
+# ROS2's W is re-evaluated after this many steps unless model.info["w_max_age"] says otherwise
+# (fmu_src/sk_integrator.c, w_max_age: 1 s at 0.05 s steps, a fraction of a wave period)
 ROS2_W_MAX_AGE = 20
 INTEGRATORS = ("sdirk2", "ros2")
 
@@ -80,6 +81,16 @@ def model_integrator(model) -> str:
         raise SeakeepError(f"model.info['integrator'] = {name!r}: unknown integrator "
                            f"(expected one of {', '.join(INTEGRATORS)})")
     return name
+
+
+def model_w_max_age(model) -> int:
+    """The steps ROS2 keeps its W for this model: model.info["w_max_age"] (an integer >= 1),
+    default `ROS2_W_MAX_AGE`; the FMU's sk_model.w_max_age (build_fmu/codegen.py)."""
+    value = (model.info or {}).get("w_max_age", ROS2_W_MAX_AGE)
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
+        raise SeakeepError(f"model.info['w_max_age'] = {value!r}: expected an integer >= 1 "
+                           "(steps the ROS2 integrator keeps its Jacobian W)")
+    return int(value)
 
 
 def regular_wave(amplitude: float, omega: float, heading_deg: float, phase: float = 0.0,
@@ -340,10 +351,12 @@ def ros2_steps(f, jac, x, times, w_max_age: int = ROS2_W_MAX_AGE,
 
 def _ros2(model, u, p, x, times) -> np.ndarray:
     """ROS2 with the inputs u (len(times), nu) at the grid times (both stage times are grid
-    times); W refreshed also when ship.speed changes, as the FMU does."""
+    times); W kept for the model's `model_w_max_age` steps and refreshed also when ship.speed
+    changes, as the FMU does."""
     speed = u[:, model.index("inputs", "ship.speed")]
     return ros2_steps(lambda k, _t, xx: model.ode(xx, u[k], p),
                       lambda k, xx: model.ode_jac_x(xx, u[k], p), x, times,
+                      w_max_age=model_w_max_age(model),
                       refresh=lambda k: k > 0 and speed[k] != speed[k - 1])
 
 
