@@ -11,11 +11,19 @@ even that fails doStep returns Error (not Discard, which FMPy retries with the s
 forever) with a log message naming the reason.
 
 One FMU (FMI 2) of the nonlinear model of the shallow Wigley hull of tests/test_fmu_events.py
-with 11 stations (sections_method "lewis", n_coarse 10) is built for the module (~1 min).
+with 11 stations (sections_method "lewis", n_coarse 10) is built for the module (~1 min), with
+the model's own integrator (ROS2, model.info["integrator"]). The doStep-failure tests need a
+step that cannot progress: SDIRK2's Newton iteration fails on an absurd heave velocity,
+while ROS2 (linearly implicit, no iteration) integrates it (an absurd external force of 1e300
+N too: its W balances it, no overflow), so they run on a second FMU of the same model with
+info["integrator"] = "sdirk2" (~1 min more); the failure handling they test (Error naming the
+reason, the halving retries, the state restored) is the instance's, shared by both
+integrators (fmu_src/sk_instance.c, sk_do_step).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import time
 
 import numpy as np
@@ -40,6 +48,15 @@ def built(tmp_path_factory):
     model = build_nonlinear_model(loads_hull(SHALLOW_WIGLEY_11),
                                   NonlinearOptions(sections_method="lewis", n_coarse=10))
     path = build_fmu(model, tmp_path_factory.mktemp("nlspeed") / "nl11.fmu", 2,
+                     osp_beside=False)
+    return model, str(path)
+
+
+@pytest.fixture(scope="module")
+def built_sdirk2(built, tmp_path_factory):
+    """The same model's FMU with the SDIRK2 integrator (see the module docstring)."""
+    model = dataclasses.replace(built[0], info={**built[0].info, "integrator": "sdirk2"})
+    path = build_fmu(model, tmp_path_factory.mktemp("nlspeed2") / "nl11s.fmu", 2,
                      osp_beside=False)
     return model, str(path)
 
@@ -85,26 +102,38 @@ def test_calm_water_at_speed_runs_and_settles_to_the_steady_sinkage(built):
                                atol=1e-12)
 
 
-def test_doStep_that_cannot_progress_returns_error_not_an_endless_discard(built):
+def test_doStep_that_cannot_progress_returns_error_not_an_endless_discard(built_sdirk2,
+                                                                         capfd):
     """A heave velocity of 1e6 m/s crosses the hull's depth of 12 m in 12 us: Newton cannot
     converge even on substeps of 0.05 s / 2^10 = 49 us. doStep must return Error (FMPy raises
-    at once) rather than Discard (FMPy's simulate_fmu retries the same step forever)."""
-    _, path = built
+    at once) rather than Discard (FMPy's simulate_fmu retries the same step forever), and log
+    why: the reason, the integrator, the halvings, the time the state is restored to. (The
+    message is read from FMPy's default logger's print: a `logger=` of simulate_fmu replaces
+    the target of FMPy's process-wide logger proxy, which then crashes the next FMU that logs
+    through the default callbacks once that Python function is gone.)"""
+    _, path = built_sdirk2
     t0 = time.perf_counter()
     with pytest.raises(FMICallException) as err:
         simulate_fmu(path, stop_time=2.0, output_interval=DT, timeout=30,
                      start_values={"ship.speed": SPEED, "state.velocity.heave": 1e6})
     assert err.value.status == 3   # fmi2Error
     assert time.perf_counter() - t0 < 10   # the halvings are bounded: ~0.05 s here
+    out = capfd.readouterr().out
+    failed = [m for m in out.splitlines() if "fmiDoStep:" in m]
+    assert len(failed) == 1, out[-500:]
+    assert "Newton iterations did not converge (SDIRK2 integrator)" in failed[0]
+    assert "10 halvings of 0.05 s" in failed[0]
+    assert "the state is restored to t = 0 s" in failed[0]
 
 
-def test_failed_doStep_leaves_the_state_of_the_last_communication_point(built):
+def test_failed_doStep_leaves_the_state_of_the_last_communication_point(built_sdirk2):
     """After the refused step the FMU reports the start of that step as its last successful time
-    (fmi2GetRealStatus is allowed in the Error state)."""
+    (fmi2GetRealStatus is allowed in the Error state), and its states are those of that
+    time (restored: the 1e6 m/s set at the start, the heave still 0)."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave, fmi2LastSuccessfulTime
 
-    _, path = built
+    _, path = built_sdirk2
     md = read_model_description(path)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     unzipped = extract(path)
@@ -119,4 +148,5 @@ def test_failed_doStep_leaves_the_state_of_the_last_communication_point(built):
         f.doStep(0.0, DT)
     assert err.value.status == 3
     assert f.getRealStatus(fmi2LastSuccessfulTime) == 0.0
+    assert f.getReal([vr["state.velocity.heave"], vr["state.motion.heave"]]) == [1e6, 0.0]
     f.freeInstance()
