@@ -662,8 +662,12 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     info = {
         "model": "nonlinear heave-pitch-roll (Chu 1963 strip method, GZ roll)",
         # not stiff (no radiation states) and costly to evaluate: the linearly implicit
-        # ROS2 W-method, 2 evaluations a step (fmu_src/sk_integrator.h, timedomain.py)
+        # ROS2 W-method, 2 evaluations a step (fmu_src/sk_integrator.h, timedomain.py),
+        # its W (the exact Jacobian, ~12 evaluations) kept 100 steps (5 s at 0.05 s):
+        # bench/ros2_w_age.py measured errors against Radau within ~25 % of the method's own
+        # O(h^2) error for ages 20-400 (heave and pitch within 8e-4 of the motion)
         "integrator": "ros2",
+        "w_max_age": 100,
         "database": hull.name,
         "source": getattr(hull, "source", ""),
         "points": {},
