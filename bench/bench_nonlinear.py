@@ -8,20 +8,23 @@ long-crested, seed 1) with 50 components at 0.05 s communication steps (= solver
 in one run (the driver compiled from the generated sources with the FMU's own flags).
 Reported: x real time of each (CPU time of the stepping loop, the driver's clock()), the
 ratio nonlinear / linear time, and the cost of one station-sea fill (sk_station_waves_eval
-alone, twice per step). Goal (issue): the nonlinear FMU >= 2000 x real time.
+alone; ROS2 fills once a step, SDIRK2 twice). Goal (issue): the nonlinear FMU >= 2000 x real
+time.
 
-quick=True: 11 stations, 60 s of sea (a smoke run; the nonlinear code still takes about a
-minute to compile). Full: 40 stations, 600 s of sea (its generated C is ~30 MB: the compile
-takes 10-20 minutes on a loaded 2-core machine).
+quick=True: 11 stations, 60 s of sea (a smoke run). Full: 40 stations, 600 s of sea (the
+build takes ~35 s: one strip function called per station keeps the generated C small).
 
-Measured (2026-12-14, this 2-core machine shared with other jobs): 40 strips: nonlinear
-27 x real time (1.85 ms per step; generated C 30 MB, compiled at -O1 in ~15 min), linear
-17 100 x, ratio 635; one station-sea fill 26 us then (3 % of the step: the model's CasADi
-code, not the wave runtime, is the cost); heave RMS 0.626 m nonlinear, 0.628 m linear.
-11 strips: 182 x (275 us per step), fill 5.9 us then (4 %). Goal 2000 x: not met.
-Fill since the SSE2 station sums (2026-12-14, fill harness alone, old and new alternately):
-40 strips 7.5 us (old 17.9 us in the same run: 2.4 x faster), 11 strips 2.5 us (old 5.3 us:
-2.2 x); the same values bit for bit.
+Measured (2026-12-15, this 2-core machine): 40 strips: nonlinear 633 x real time (79 us a
+step), linear 19 300 x in the same run (29 600 x in a quieter one), ratio 31; one
+station-sea fill 7.5-10 us; heave RMS 0.626 m nonlinear, 0.628 m linear. Goal 2000 x: not
+met. Callgrind, instructions a step (889k): outputs + first ROS2 stage (skm_out_ode) 358k,
+second stage (skm_ode) 340k, station fill 127k, Jacobian every 100 steps 41k; inside a model
+evaluation, one strip is ~8 500 instructions (the table lookups through casadi_interpn ~17 %
+of the step, 12 exp, the k-dependent terms of the regular wave and 5 sea bases about half).
+History: 27 x (1.85 ms a step) with the unrolled 30 MB model and SDIRK2 (7.8 evaluations a
+step, ~15 min to compile); the strip written once (station.py) and ROS2 (2 evaluations, one
+shared with the outputs) gave the rest. Fill since the SSE2 station sums: 40 strips 7.5 us
+(17.9 us before, 2.4 x), 11 strips 2.5 us (5.3 us), the same values bit for bit.
 
     .venv/bin/python bench/bench_nonlinear.py [--quick] [--json]
 """

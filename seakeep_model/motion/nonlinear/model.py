@@ -148,6 +148,13 @@ coordinate is SX, so A = Q', b = Q'' and the Jacobian are exact derivatives at a
 instructions per station and table (no interpolant derivative calls). The area, first moment,
 width and added mass are C1 or C2 in h, so Newton's Jacobian is continuous except where the
 section itself has a corner (flat keel, deck edge).
+
+Implementation: the per-station physics above (immersion, buoyancy, Froude-Krylov, Smith
+factor, apparent mass and damping) is one CasADi Function written once (station.py) and
+called for every station, with the sections of all stations in shared tables indexed by the
+station; this model sums the strips and adds the rigid body, roll and outputs. The model
+declares info["integrator"] = "ros2" (the FMU's and the Python simulator's linearly implicit
+ROS2 W-method, W kept info["w_max_age"] steps).
 """
 
 from __future__ import annotations
