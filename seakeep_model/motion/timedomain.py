@@ -262,20 +262,24 @@ def simulate(
     times = np.arange(n + 1) * dt
     if method is None:
         method = model_integrator(model)
-    u_all = build(times)
     if method == "sdirk2":
         states = _sdirk2(model, build, p, x, times, newton_tol)
     elif method == "ros2":
-        states = _ros2(model, u_all, p, x, times)
+        states = _ros2(model, InputChunks(build, times), build.schedule.speed(times), p, x,
+                       times)
     elif method == "radau":
         states = _radau(model, build, p, x, times, rtol)
     else:
         raise SeakeepError(f"simulate: unknown method '{method}' (sdirk2, ros2 or radau)")
-    y = np.asarray(model.out.map(len(times))(states.T, u_all.T, np.tile(p, (len(times), 1)).T))
+    y = np.empty((model.ny, len(times)))
+    for lo in range(0, len(times), INPUT_CHUNK):   # the inputs a chunk at a time
+        hi = min(lo + INPUT_CHUNK, len(times))
+        y[:, lo:hi] = np.asarray(model.out.map(hi - lo)(
+            states[lo:hi].T, build(times[lo:hi]).T, np.tile(p, (hi - lo, 1)).T))
     data = {v.name: ("time", y[k], {"units": v.unit, "description": v.description})
             for k, v in enumerate(model.outputs)}
     data["state"] = (("time", "state_index"), states)
-    data["ship.speed"] = ("time", u_all[:, 0], {"units": "m/s"})
+    data["ship.speed"] = ("time", build.schedule.speed(times), {"units": "m/s"})
     return xr.Dataset(data, coords={"time": times}, attrs={"method": method, "dt": dt})
 
 
@@ -349,11 +353,33 @@ def ros2_steps(f, jac, x, times, w_max_age: int = ROS2_W_MAX_AGE,
     return out
 
 
-def _ros2(model, u, p, x, times) -> np.ndarray:
-    """ROS2 with the inputs u (len(times), nu) at the grid times (both stage times are grid
-    times); W kept for the model's `model_w_max_age` steps and refreshed also when ship.speed
-    changes, as the FMU does."""
-    speed = u[:, model.index("inputs", "ship.speed")]
+# Time points whose inputs are held at once (InputChunks, the outputs): the whole run's
+# inputs of the 40-strip nonlinear model with a sea (1 134 inputs) are 2 GB for 3 h at
+# 0.05 s; 4096 points are 37 MB.
+INPUT_CHUNK = 4096
+
+
+class InputChunks:
+    """u(times[k]) by index, built INPUT_CHUNK grid points at a time (only the current chunk
+    is held; the same values as building them all, time by time)."""
+
+    def __init__(self, build: InputBuilder, times: np.ndarray, chunk: int | None = None):
+        self.build, self.times = build, times
+        self.chunk = int(INPUT_CHUNK if chunk is None else chunk)
+        self.lo, self.block = -1, None
+
+    def __getitem__(self, k: int) -> np.ndarray:
+        lo = (int(k) // self.chunk) * self.chunk
+        if lo != self.lo:
+            self.block = self.build(self.times[lo:lo + self.chunk])
+            self.lo = lo
+        return self.block[int(k) - lo]
+
+
+def _ros2(model, u, speed, p, x, times) -> np.ndarray:
+    """ROS2 with the inputs u[k] at the grid times (both stage times are grid times; u
+    indexable, e.g. InputChunks) and the speeds `speed` (len(times)); W kept for the model's
+    `model_w_max_age` steps and refreshed also when ship.speed changes, as the FMU does."""
     return ros2_steps(lambda k, _t, xx: model.ode(xx, u[k], p),
                       lambda k, xx: model.ode_jac_x(xx, u[k], p), x, times,
                       w_max_age=model_w_max_age(model),
