@@ -80,14 +80,37 @@ def _expression(model, name: str, x, u, p):
 DERIVATIVE_INSTRUCTION_LIMIT = 60_000
 
 
+def instruction_cost(f) -> int:
+    """Operations of one evaluation of CasADi Function f, the functions it calls included
+    (n_instructions counts a call node as one: the nonlinear model calls its strip function
+    once per station, station.py)."""
+    if not (f.is_a("SXFunction") or f.is_a("MXFunction")):
+        return 1   # an interpolant's lookup or another leaf: counted as one operation
+    n = int(f.n_instructions())
+    names = list(f.get_function()) if f.is_a("SXFunction") else []
+    if names:
+        text = str(f.instructions_sx())
+        for name in names:
+            calls = text.count(f"={name}(")
+            if calls:
+                n += calls * instruction_cost(f.get_function(name))
+    return n
+
+
 def provides_derivatives(model) -> bool:
     """Whether the FMU of `model` gets the directional/adjoint derivatives (SX functions whose
-    Jacobians w.r.t. u and of the outputs w.r.t. x, u are below the instruction limit)."""
+    Jacobians w.r.t. u and of the outputs w.r.t. x, u are below the instruction limit, the
+    functions they call included)."""
     names = ("ode", "ode_jac_u", "out_jac_x", "out_jac_u")
     funcs = [getattr(model, n, None) for n in names]
     if any(f is None or not f.is_a("SXFunction") for f in funcs):
         return False
-    return sum(f.n_instructions() for f in funcs[1:]) <= DERIVATIVE_INSTRUCTION_LIMIT
+    total = 0
+    for f in funcs[1:]:
+        total += instruction_cost(f)
+        if total > DERIVATIVE_INSTRUCTION_LIMIT:
+            return False
+    return True
 
 
 def affine_zero_parameters(model) -> tuple[int, ...] | None:

@@ -132,3 +132,17 @@ def test_ode_code_does_not_grow_with_the_stations(tmp_path):
     assert (sizes[21] - sizes[11]) / 10 < 150
     assert strip[21] == strip[11]
     assert strip[21] > 1000   # the physics is in the strip
+
+
+def test_build_counts_the_strips_in_the_derivative_limit(wigley):
+    """The FMU builder's cost of a model evaluation includes the functions it calls: the
+    ODE costs at least S strips (n_instructions alone counts each call as one), so the
+    nonlinear FMU's Jacobians w.r.t. inputs stay above the limit and are not generated
+    (providesDirectionalDerivative false, as before the strip was written once)."""
+    from build_fmu import codegen
+
+    hull, nl = wigley
+    n_st = len(nl.tables.x)
+    assert nl.model.ode.n_instructions() < n_st * nl.station.n_instructions()
+    assert codegen.instruction_cost(nl.model.ode) > n_st * nl.station.n_instructions()
+    assert not codegen.provides_derivatives(nl.model)

@@ -286,7 +286,11 @@ def simulate(
 def _sdirk2(model, build, p, x, times, newton_tol) -> np.ndarray:
     h = times[1] - times[0]
     t_stage = np.concatenate([times[:-1, None] + GAMMA * h, times[1:, None]], axis=1)
-    u_stage = build(t_stage.ravel()).reshape(len(times) - 1, 2, model.nu)
+    u_flat = InputChunks(build, t_stage.ravel())   # stage inputs, a chunk at a time
+
+    def u_at(step: int, stage: int) -> np.ndarray:
+        return u_flat[2 * step + stage]
+
     f = model.ode
     jac = model.ode_jac_x
     out = np.empty((len(times), model.nx))
@@ -295,9 +299,9 @@ def _sdirk2(model, build, p, x, times, newton_tol) -> np.ndarray:
     lu = None
     lu_speed = None
     for step in range(len(times) - 1):
-        speed = u_stage[step, 0, 0]
+        speed = u_at(step, 0)[0]
         if lu is None or speed != lu_speed:
-            lu = scipy.linalg.lu_factor(eye - h * GAMMA * np.asarray(jac(x, u_stage[step, 0], p)))
+            lu = scipy.linalg.lu_factor(eye - h * GAMMA * np.asarray(jac(x, u_at(step, 0), p)))
             lu_speed = speed
         ks = []
         slow = False
@@ -307,7 +311,7 @@ def _sdirk2(model, build, p, x, times, newton_tol) -> np.ndarray:
             iterations = 0
             for _ in range(20):
                 iterations += 1
-                k = np.asarray(f(z, u_stage[step, stage], p)).ravel()
+                k = np.asarray(f(z, u_at(step, stage), p)).ravel()
                 dz = scipy.linalg.lu_solve(lu, -(z - known - h * GAMMA * k))
                 z = z + dz
                 if np.linalg.norm(dz) <= newton_tol * (1.0 + np.linalg.norm(z)):
