@@ -309,13 +309,14 @@ def test_nonlinear_fmu_ros2_equals_python_and_counts(nonlinear):
     (1) the FMU's ROS2 and the Python simulator's "ros2" (the model's default now) agree to
     1e-12 m (same equations, same W policy, the same arithmetic; the C and Python station
     seas and the LUs differ by rounding, ~1e-15 of the 0.5 m heave per step);
-    (2) 2 right-hand sides per step exactly, a Jacobian every w_max_age (the model's, default
-    20) steps, and one wave fill per step (the fill at t_n + h is the next step's first stage,
-    kept by time);
+    (2) 2 right-hand sides per step exactly, a Jacobian every w_max_age (the model's
+    info["w_max_age"]: 100 for the nonlinear model) steps, and one wave fill per step (the
+    fill at t_n + h is the next step's first stage, kept by time);
     (3) SDIRK2 (Python) differs by O(h^2): with gamma = 1 - 1/sqrt(2) and the exact W, ROS2 has
     SDIRK2's stability function (local error 0.040 (w h)^3 on an oscillation, against 1.36
     (w h)^3 for Verwer's 1 + 1/sqrt(2), computed below), so they differ only through the
-    nonlinear terms and the 20-step-old W. Measured against Radau (rtol 1e-10): errors 3.9e-4
+    nonlinear terms and the stale W (refreshed at the same times at half the step). Measured
+    against Radau (rtol 1e-10): errors 3.9e-4
     (ROS2) and 5.3e-4 (SDIRK2) of the heave amplitude at h = 0.05 s, difference 2.0e-4
     (1.6e-2 with gamma = 1 + 1/sqrt(2)); asserted between 1e-5 and 1e-3 of the amplitude, and
     4 times smaller at half the step (measured 3.7; 3 to 5: order 2 within the O(h^3) term)."""
@@ -341,13 +342,16 @@ def test_nonlinear_fmu_ros2_equals_python_and_counts(nonlinear):
     np.testing.assert_allclose(r["motion.heave"], heave, rtol=0, atol=1e-12)
     np.testing.assert_allclose(r["motion.pitch"], ds["motion.pitch"].values, rtol=0,
                                atol=1e-13)
-    def sim(dt: float, method: str | None = None) -> np.ndarray:
-        return simulate(model, T_SIM, dt, inputs=WAVE, speed=SPEED,
+    def sim(dt: float, method: str | None = None, m=model) -> np.ndarray:
+        return simulate(m, T_SIM, dt, inputs=WAVE, speed=SPEED,
                         method=method)["motion.heave"].values
 
     diff = np.max(np.abs(sim(DT, "sdirk2") - heave))
     assert 1e-5 * amp < diff < 1e-3 * amp, diff / amp
-    ratio = diff / np.max(np.abs(sim(DT / 2) - sim(DT / 2, "sdirk2")))
+    # at half the step, W refreshed at the same times (its age in steps doubled): the
+    # W-method's O(h^2) error constant depends on W's history, which must not change with h
+    half = dataclasses.replace(model, info={**model.info, "w_max_age": 2 * age})
+    ratio = diff / np.max(np.abs(sim(DT / 2, m=half) - sim(DT / 2, "sdirk2")))
     assert 3.0 < ratio < 5.0, ratio
     th = 0.05
     assert abs(ros2_r(1j * th, ROS2_GAMMA_VERWER) - np.exp(1j * th)) / th**3 == pytest.approx(
