@@ -15,12 +15,11 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 import pytest
+from integrator_harness import FMU_SRC, compile_integrator_harness
 from test_fmu_api import Fmu2, built  # noqa: F401  (the module-scoped FMU fixture)
 from test_fmu_shared import synthetic_model
 
 from build_fmu.codegen import affine_zero_parameters
-
-FMU_SRC = Path(__file__).resolve().parents[1] / "fmu_src"
 
 # A forced, damped oscillator with a first-order (radiation-like) state, and an optional
 # quadratic damping p[0] |v| v that makes the Jacobian depend on v:
@@ -83,17 +82,7 @@ int main(int argc, char **argv)
 
 @pytest.fixture(scope="module")
 def harness(tmp_path_factory):
-    if shutil.which("gcc") is None:
-        pytest.skip("needs gcc")
-    d = tmp_path_factory.mktemp("fast_paths")
-    (d / "harness.c").write_text(HARNESS)
-    exe = d / "harness"
-    res = subprocess.run(["gcc", "-std=c99", "-O1", "-Wall", "-Wextra", "-Werror", "-g",
-                          "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
-                          "-I", str(FMU_SRC), str(d / "harness.c"),
-                          str(FMU_SRC / "sk_integrator.c"), "-o", str(exe), "-lm"],
-                         capture_output=True, text=True)
-    assert res.returncode == 0, res.stderr
+    exe = compile_integrator_harness(tmp_path_factory.mktemp("fast_paths"), HARNESS)
 
     def run(naffine: int, p0: float, steps: int = 400, mode: int = 0):
         out = subprocess.run([str(exe), str(naffine), repr(p0), str(steps), str(mode)],

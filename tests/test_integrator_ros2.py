@@ -15,12 +15,11 @@ from __future__ import annotations
 import dataclasses
 import math
 import re
-import shutil
 import subprocess
-from pathlib import Path
 
 import numpy as np
 import pytest
+from integrator_harness import compile_integrator_harness
 from nonlinear_helpers import shallow_wigley
 
 from seakeep_model.errors import SeakeepError
@@ -33,7 +32,6 @@ from seakeep_model.motion.timedomain import (
     simulate,
 )
 
-FMU_SRC = Path(__file__).resolve().parents[1] / "fmu_src"
 T_END = 2.0
 
 HARNESS = r"""
@@ -145,17 +143,7 @@ def ros2_r(z: complex, gamma: float) -> complex:
 
 @pytest.fixture(scope="module")
 def harness(tmp_path_factory):
-    if shutil.which("gcc") is None:
-        pytest.skip("needs gcc")
-    d = tmp_path_factory.mktemp("ros2")
-    (d / "harness.c").write_text(HARNESS)
-    exe = d / "harness"
-    res = subprocess.run(["gcc", "-std=c99", "-O1", "-Wall", "-Wextra", "-Werror", "-g",
-                          "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
-                          "-I", str(FMU_SRC), str(d / "harness.c"),
-                          str(FMU_SRC / "sk_integrator.c"), "-o", str(exe), "-lm"],
-                         capture_output=True, text=True)
-    assert res.returncode == 0, res.stderr
+    exe = compile_integrator_harness(tmp_path_factory.mktemp("ros2"), HARNESS)
 
     def run(problem: int, wmode: int, max_age: int, h: float, steps: int, *extra: int):
         out = subprocess.run([str(exe), str(problem), str(wmode), str(max_age), repr(h),
