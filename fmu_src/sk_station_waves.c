@@ -11,13 +11,25 @@
  * speed through w_e = w - kc U and are recomputed, with sum a^2 |w_e|, when it changes.
  *
  * The sums are a matrix product (stations x components) x (components x 3 + 5 M), bound by
- * the multiply-adds.  They run two stations at a time, one per lane of an SSE2 register: the
- * tables are stored by station pairs (ac, as of stations 2p and 2p + 1 side by side, the
- * odd last station paired with zeros) and the coefficients and phasors duplicated in both
- * lanes, so each lane does the scalar operations of its station in the order of j (no
- * horizontal sums).  The scalar fallback (compilers without SSE2) runs the same loops lane by
- * lane: the same values bit for bit (tests/test_station_waves_fast_path.py), and the same
- * operations in the same order as the straightforward per-station loop.
+ * the multiply-adds.  Every kernel sums each station's quantity in the order of j, one station
+ * per SIMD lane (no horizontal sums); setup picks one per instance (sk_station_waves_kernel):
+ *
+ * "avx2-fma" (x86 with GCC >= 5 or clang >= 4, chosen at run time when the CPU has AVX2 and
+ *   FMA; __attribute__((target)) on its functions, so the rest of the file and the FMU stay
+ *   baseline x86-64): four stations per 256-bit register, the stations in quads (ac, as of
+ *   stations 4q..4q + 3 side by side, the last quad padded with zeros), two quads at a time
+ *   against row blocks of 6 quantities (12 accumulators; each coefficient, stored once,
+ *   broadcast to both quads), the phasors a cos(phi), a sin(phi) of the 8 stations computed
+ *   once per component into a scratch.  Fused multiply-adds: each product is not rounded
+ *   before its addition, so the values differ from the fallback's by round-off (at most
+ *   ~ (n + 2) eps sum_j |coefficient_j| a_j per quantity; tests/test_station_waves_fast_path.py).
+ * "sse2" (the fallback, and the only kernel when the environment variable
+ *   SK_STATION_WAVES_NO_AVX2 is set to anything but "" or "0" at setup, for testing): two
+ *   stations per SSE2 register, the tables by station pairs (the odd last station paired
+ *   with zeros), the coefficients and phasors duplicated in both lanes, row blocks of 8, 4, 1.
+ * "scalar" (compilers without SSE2) runs the sse2 loops lane by lane: the same values bit
+ *   for bit, and the same operations in the same order as the straightforward per-station
+ *   loop.
  */
 #include "sk_station_waves.h"
 
@@ -29,28 +41,70 @@
 #include <emmintrin.h>
 #endif
 
+/* the AVX2 + FMA kernel: x86 GCC >= 5 / clang >= 4 (target attribute, __builtin_cpu_supports);
+ * -DSK_SW_NO_AVX2 leaves it out */
+#if defined(__SSE2__) && (defined(__x86_64__) || defined(__i386__)) && !defined(SK_SW_NO_AVX2) \
+    && !defined(__INTEL_COMPILER) \
+    && ((defined(__clang__) && __clang_major__ >= 4) \
+        || (!defined(__clang__) && defined(__GNUC__) && __GNUC__ >= 5))
+#define SK_SW_AVX2 1
+#include <immintrin.h>
+#define SK_SW_TARGET __attribute__((target("avx2,fma")))
+#else
+#define SK_SW_AVX2 0
+#endif
+
 #include "sk_excitation.h"   /* sk_sincos_n */
 
 #define NQC(nb) (1 + 3 * (nb))   /* cos-type quantities per station */
 #define NQS(nb) (2 + 2 * (nb))   /* sin-type quantities per station */
 #define DEGENERATE 1e-9
 
+enum { KERNEL_SCALAR, KERNEL_SSE2, KERNEL_AVX2 };
+
 struct sk_station_waves {
-    int n, ns, nb, npair;
-    void *mem;            /* the one allocation of the arrays below (16-byte aligned) */
+    int n, ns, nb, npair, nquad, kernel;
+    void *mem;            /* the one allocation of the arrays below (32-byte aligned) */
     double *key;          /* (5 n + ns) copy of the components and the stations */
     double *kappa;        /* (nb) basis wave numbers */
     double *weight;       /* (nb, n) Lagrange weights */
     double *kc, *cmu;     /* (n) k cos mu, cos mu */
-    double *acp, *asp;    /* (npair, n, 2) a cos / a sin of kc x_i, stations 2p, 2p + 1 */
-    double *coef_c;       /* (NQC, n, 2) coefficients of a cos(phi) at coef_speed, twice */
-    double *coef_s;       /* (NQS, n, 2) coefficients of a sin(phi), twice */
+    double *acp, *asp;    /* sse2/scalar: (npair, n, 2) a cos / a sin of kc x_i, stations 2p,
+                           * 2p + 1; avx2: (nquad, n, 4), stations 4q..4q + 3 */
+    double *coef_c;       /* (NQC, n, lanes) coefficients of a cos(phi) at coef_speed, stored
+                           * lanes = 2 times (sse2/scalar) or once (avx2) */
+    double *coef_s;       /* (NQS, n, lanes) coefficients of a sin(phi) */
     double *psi, *cps, *sps;   /* (n) psi_j, its cos and sin: scratch */
-    double *cpd, *spd;    /* (n, 2) cos, sin of psi_j, twice: scratch */
-    double *pc, *ps;      /* (n, 2) a cos / a sin of phi of one station pair: scratch */
+    double *cpd, *spd;    /* (n, 2) cos, sin of psi_j, twice (sse2/scalar): scratch */
+    double *pc, *ps;      /* (n, 2) (sse2/scalar) or (n, 8) (avx2) a cos / a sin of phi of
+                           * one station pair / two quads: scratch */
     double energy, energy_omega, coef_speed;
     int coef_valid;
 };
+
+/* the kernel for a new instance: avx2 when compiled in, the CPU has AVX2 and FMA and
+ * SK_STATION_WAVES_NO_AVX2 is unset, "" or "0" */
+static int choose_kernel(void)
+{
+#if SK_SW_AVX2
+    const char *off = getenv("SK_STATION_WAVES_NO_AVX2");
+    if (!(off && off[0] && strcmp(off, "0"))) {
+        __builtin_cpu_init();
+        if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return KERNEL_AVX2;
+    }
+#endif
+#if defined(__SSE2__)
+    return KERNEL_SSE2;
+#else
+    return KERNEL_SCALAR;
+#endif
+}
+
+const char *sk_station_waves_kernel(const sk_station_waves *sw)
+{
+    if (!sw) return "none";
+    return sw->kernel == KERNEL_AVX2 ? "avx2-fma" : sw->kernel == KERNEL_SSE2 ? "sse2" : "scalar";
+}
 
 void sk_station_waves_free(sk_station_waves **sw)
 {
@@ -104,11 +158,13 @@ static void basis(sk_station_waves *s, const double *k)
         }
 }
 
-/* carve the arrays out of one 16-byte aligned allocation (each a multiple of 2 doubles) */
+/* carve the arrays out of one 32-byte aligned allocation (each a multiple of 4 doubles) */
 static int allocate(sk_station_waves *s)
 {
-    size_t nn = (size_t)(s->n > 0 ? s->n : 1), nb = (size_t)s->nb, np = (size_t)s->npair;
+    size_t nn = (size_t)(s->n > 0 ? s->n : 1), nb = (size_t)s->nb;
     size_t ns = (size_t)(s->ns > 0 ? s->ns : 1);
+    int avx = s->kernel == KERNEL_AVX2;
+    size_t lanes = avx ? 1 : 2, table = avx ? 4 * (size_t)s->nquad : 2 * (size_t)s->npair;
     size_t len[15], total = 0, i;
     double **dst[15], *p;
     len[0] = 5 * nn + ns;      dst[0] = &s->key;
@@ -116,25 +172,25 @@ static int allocate(sk_station_waves *s)
     len[2] = nb * nn;          dst[2] = &s->weight;
     len[3] = nn;               dst[3] = &s->kc;
     len[4] = nn;               dst[4] = &s->cmu;
-    len[5] = 2 * np * nn;      dst[5] = &s->acp;
-    len[6] = 2 * np * nn;      dst[6] = &s->asp;
-    len[7] = 2 * (size_t)NQC(s->nb) * nn;   dst[7] = &s->coef_c;
-    len[8] = 2 * (size_t)NQS(s->nb) * nn;   dst[8] = &s->coef_s;
+    len[5] = table * nn;       dst[5] = &s->acp;
+    len[6] = table * nn;       dst[6] = &s->asp;
+    len[7] = lanes * (size_t)NQC(s->nb) * nn;   dst[7] = &s->coef_c;
+    len[8] = lanes * (size_t)NQS(s->nb) * nn;   dst[8] = &s->coef_s;
     len[9] = nn;               dst[9] = &s->psi;
     len[10] = nn;              dst[10] = &s->cps;
     len[11] = nn;              dst[11] = &s->sps;
-    len[12] = 2 * nn;          dst[12] = &s->cpd;
-    len[13] = 2 * nn;          dst[13] = &s->spd;
-    len[14] = 4 * nn;          dst[14] = &s->pc;   /* pc, then ps */
-    for (i = 0; i < 15; i++) total += (len[i] + 1) / 2 * 2;
-    s->mem = calloc(total + 2, sizeof(double));
+    len[12] = avx ? 0 : 2 * nn;   dst[12] = &s->cpd;
+    len[13] = avx ? 0 : 2 * nn;   dst[13] = &s->spd;
+    len[14] = (avx ? 16 : 4) * nn;   dst[14] = &s->pc;   /* pc, then ps */
+    for (i = 0; i < 15; i++) total += (len[i] + 3) / 4 * 4;
+    s->mem = calloc(total + 4, sizeof(double));
     if (!s->mem) return -1;
-    p = (double *)(((uintptr_t)s->mem + 15) & ~(uintptr_t)15);
+    p = (double *)(((uintptr_t)s->mem + 31) & ~(uintptr_t)31);
     for (i = 0; i < 15; i++) {
         *dst[i] = p;
-        p += (len[i] + 1) / 2 * 2;
+        p += (len[i] + 3) / 4 * 4;
     }
-    s->ps = s->pc + 2 * nn;
+    s->ps = s->pc + (avx ? 8 : 2) * nn;
     return 0;
 }
 
@@ -154,7 +210,8 @@ int sk_station_waves_setup(sk_station_waves **sw, int n, const double *amp,
     s = calloc(1, sizeof *s);
     if (!s) return -1;
     *sw = s;
-    s->n = n; s->ns = ns; s->nb = nb; s->npair = (ns + 1) / 2;
+    s->n = n; s->ns = ns; s->nb = nb; s->npair = (ns + 1) / 2; s->nquad = (ns + 3) / 4;
+    s->kernel = choose_kernel();
     if (allocate(s)) {
         sk_station_waves_free(sw);
         return -1;
@@ -169,9 +226,10 @@ int sk_station_waves_setup(sk_station_waves **sw, int n, const double *amp,
         s->cmu[j] = cos(mu);
         s->kc[j] = k[j] * s->cmu[j];
         s->energy += amp[j] * amp[j];
-        for (i = 0; i < (size_t)ns; i++) {   /* (pair i / 2, component j, lane i % 2) */
+        for (i = 0; i < (size_t)ns; i++) {   /* (group i / L, component j, lane i % L) */
             double ph = s->kc[j] * x[i];
-            size_t at = ((i / 2) * nn + j) * 2 + i % 2;
+            size_t lanes = s->kernel == KERNEL_AVX2 ? 4 : 2;
+            size_t at = ((i / lanes) * nn + j) * lanes + i % lanes;
             s->acp[at] = amp[j] * cos(ph);
             s->asp[at] = amp[j] * sin(ph);
         }
@@ -183,15 +241,15 @@ int sk_station_waves_setup(sk_station_waves **sw, int n, const double *amp,
 
 /* the per-component coefficients at speed U (cos-type: slope_rate, then per basis zeta, vx,
  * vz_rate; sin-type: slope, zeta_rate, then per basis vz, vx_rate), each stored twice (both
- * lanes), and sum a^2 |w_e| */
+ * lanes; sse2/scalar) or once (avx2), and sum a^2 |w_e| */
 static void coefficients(sk_station_waves *s, double speed)
 {
     int n = s->n, nb = s->nb, m, j;
     const double *amp = s->key, *omega = s->key + (size_t)n;
-    size_t nn = (size_t)n;
+    size_t nn = (size_t)n, lanes = s->kernel == KERNEL_AVX2 ? 1 : 2;
     double eo = 0.0;
-#define CC(q) s->coef_c[((size_t)(q) * nn + (size_t)j) * 2]
-#define CS(q) s->coef_s[((size_t)(q) * nn + (size_t)j) * 2]
+#define CC(q) s->coef_c[((size_t)(q) * nn + (size_t)j) * lanes]
+#define CS(q) s->coef_s[((size_t)(q) * nn + (size_t)j) * lanes]
     for (j = 0; j < n; j++) {
         double w = omega[j], kc = s->kc[j], we = w - kc * speed;
         eo += amp[j] * amp[j] * fabs(we);
@@ -209,8 +267,10 @@ static void coefficients(sk_station_waves *s, double speed)
     }
 #undef CC
 #undef CS
-    for (j = 0; j < 2 * NQC(nb) * n; j += 2) s->coef_c[j + 1] = s->coef_c[j];
-    for (j = 0; j < 2 * NQS(nb) * n; j += 2) s->coef_s[j + 1] = s->coef_s[j];
+    if (lanes == 2) {
+        for (j = 0; j < 2 * NQC(nb) * n; j += 2) s->coef_c[j + 1] = s->coef_c[j];
+        for (j = 0; j < 2 * NQS(nb) * n; j += 2) s->coef_s[j + 1] = s->coef_s[j];
+    }
     s->energy_omega = eo;
     s->coef_speed = speed;
     s->coef_valid = 1;
@@ -319,23 +379,123 @@ static void row_sums(int nrows, int n, const double *coef, const double *p, doub
     for (; r < nrows; r++) block1(n, coef + (size_t)r * st, p, acc + 2 * r);
 }
 
-/* the outputs of stations 2 p and 2 p + 1 (if < ns) from their sums (lanes 0 and 1) */
-static void pair_outputs(int p, int ns, int nb, double scale, const double *accc,
-                         const double *accs, double *out)
+#if SK_SW_AVX2
+/* the avx2 kernel.  acc[8 r + 4 q + l] (two quads) or acc[4 r + l] (one) = sum_j c[r][j]
+ * p[j][4 q + l] for the rows r of a block (row stride n) and the lanes l of quad q, in the
+ * order of j (fused multiply-adds): blocks of 6, 4, 2, 1 rows (two quads) or 12, 4, 1 (one),
+ * all the accumulators in registers (at most 12 of the 16) */
+#define AX_REP1(X) X(0)
+#define AX_REP2(X) X(0) X(1)
+#define AX_REP4(X) X(0) X(1) X(2) X(3)
+#define AX_REP6(X) X(0) X(1) X(2) X(3) X(4) X(5)
+#define AX_REP12(X) X(0) X(1) X(2) X(3) X(4) X(5) X(6) X(7) X(8) X(9) X(10) X(11)
+#define AX_ZERO2(r) __m256d a##r##_0 = _mm256_setzero_pd(), a##r##_1 = _mm256_setzero_pd();
+#define AX_MAC2(r) {                                                                         \
+        __m256d cb = _mm256_broadcast_sd(c + (size_t)(r) * nn + j);                          \
+        a##r##_0 = _mm256_fmadd_pd(cb, p0, a##r##_0);                                        \
+        a##r##_1 = _mm256_fmadd_pd(cb, p1, a##r##_1);                                        \
+    }
+#define AX_STORE2(r) _mm256_storeu_pd(acc + 8 * (r), a##r##_0);                               \
+    _mm256_storeu_pd(acc + 8 * (r) + 4, a##r##_1);
+#define AX_BLOCK2(NAME, REP)                                                                 \
+    static SK_SW_TARGET void NAME(size_t nn, const double *c, const double *p, double *acc)  \
+    {                                                                                        \
+        size_t j;                                                                            \
+        REP(AX_ZERO2)                                                                        \
+        for (j = 0; j < nn; j++) {                                                           \
+            __m256d p0 = _mm256_load_pd(p + 8 * j), p1 = _mm256_load_pd(p + 8 * j + 4);      \
+            REP(AX_MAC2)                                                                     \
+        }                                                                                    \
+        REP(AX_STORE2)                                                                       \
+    }
+#define AX_ZERO1(r) __m256d a##r = _mm256_setzero_pd();
+#define AX_MAC1(r) a##r = _mm256_fmadd_pd(_mm256_broadcast_sd(c + (size_t)(r) * nn + j), p0, a##r);
+#define AX_STORE1(r) _mm256_storeu_pd(acc + 4 * (r), a##r);
+#define AX_BLOCK1(NAME, REP)                                                                 \
+    static SK_SW_TARGET void NAME(size_t nn, const double *c, const double *p, double *acc)  \
+    {                                                                                        \
+        size_t j;                                                                            \
+        REP(AX_ZERO1)                                                                        \
+        for (j = 0; j < nn; j++) {                                                           \
+            __m256d p0 = _mm256_load_pd(p + 8 * j);                                           \
+            REP(AX_MAC1)                                                                     \
+        }                                                                                    \
+        REP(AX_STORE1)                                                                       \
+    }
+AX_BLOCK2(ax_rows6x2, AX_REP6)
+AX_BLOCK2(ax_rows4x2, AX_REP4)
+AX_BLOCK2(ax_rows2x2, AX_REP2)
+AX_BLOCK2(ax_rows1x2, AX_REP1)
+AX_BLOCK1(ax_rows12x1, AX_REP12)
+AX_BLOCK1(ax_rows4x1, AX_REP4)
+AX_BLOCK1(ax_rows1x1, AX_REP1)
+
+/* all rows (nrows, stride n) of coef against the phasors of nq = 1 or 2 quads */
+static SK_SW_TARGET void ax_row_sums(int nq, int nrows, size_t nn, const double *coef,
+                                     const double *p, double *acc)
+{
+    int r = 0;
+    if (nq == 2) {
+        for (; r + 6 <= nrows; r += 6) ax_rows6x2(nn, coef + (size_t)r * nn, p, acc + 8 * r);
+        for (; r + 4 <= nrows; r += 4) ax_rows4x2(nn, coef + (size_t)r * nn, p, acc + 8 * r);
+        for (; r + 2 <= nrows; r += 2) ax_rows2x2(nn, coef + (size_t)r * nn, p, acc + 8 * r);
+        for (; r < nrows; r++) ax_rows1x2(nn, coef + (size_t)r * nn, p, acc + 8 * r);
+    } else {
+        for (; r + 12 <= nrows; r += 12) ax_rows12x1(nn, coef + (size_t)r * nn, p, acc + 4 * r);
+        for (; r + 4 <= nrows; r += 4) ax_rows4x1(nn, coef + (size_t)r * nn, p, acc + 4 * r);
+        for (; r < nrows; r++) ax_rows1x1(nn, coef + (size_t)r * nn, p, acc + 4 * r);
+    }
+}
+
+/* pc, ps (n, 8) of nq quads (tables ac, as at stride 4 n) from the phasors cos, sin psi_j */
+static SK_SW_TARGET void ax_quad_phases(int nq, size_t nn, const double *ac, const double *as,
+                                        const double *cps, const double *sps, double *pc,
+                                        double *ps)
+{
+    size_t j, q;
+    for (j = 0; j < nn; j++) {
+        __m256d cp = _mm256_broadcast_sd(cps + j), sp = _mm256_broadcast_sd(sps + j);
+        for (q = 0; q < (size_t)nq; q++) {
+            __m256d c = _mm256_load_pd(ac + 4 * (q * nn + j));
+            __m256d s = _mm256_load_pd(as + 4 * (q * nn + j));
+            _mm256_store_pd(pc + 8 * j + 4 * q, _mm256_fmadd_pd(c, cp, _mm256_mul_pd(s, sp)));
+            _mm256_store_pd(ps + 8 * j + 4 * q, _mm256_fmsub_pd(s, cp, _mm256_mul_pd(c, sp)));
+        }
+    }
+}
+#undef AX_REP1
+#undef AX_REP2
+#undef AX_REP4
+#undef AX_REP6
+#undef AX_REP12
+#undef AX_ZERO2
+#undef AX_MAC2
+#undef AX_STORE2
+#undef AX_BLOCK2
+#undef AX_ZERO1
+#undef AX_MAC1
+#undef AX_STORE1
+#undef AX_BLOCK1
+#endif
+
+/* the outputs of stations first + l (l < lanes, first + l < ns) from their sums
+ * (acc[lanes r + l] of row r) */
+static void group_outputs(int first, int lanes, int ns, int nb, double scale,
+                          const double *accc, const double *accs, double *out)
 {
     int l, m, nq = 3 + 5 * nb;
-    for (l = 0; l < 2 && 2 * p + l < ns; l++) {
-        double *o = out + nb + 2 + (size_t)(2 * p + l) * (size_t)nq;
-        o[0] = scale * accs[l];           /* slope */
-        o[1] = scale * accs[2 + l];       /* zeta_rate */
-        o[2] = scale * accc[l];           /* slope_rate */
+    for (l = 0; l < lanes && first + l < ns; l++) {
+        double *o = out + nb + 2 + (size_t)(first + l) * (size_t)nq;
+        o[0] = scale * accs[l];               /* slope */
+        o[1] = scale * accs[lanes + l];       /* zeta_rate */
+        o[2] = scale * accc[l];               /* slope_rate */
         for (m = 0; m < nb; m++) {
             double *b = o + 3 + 5 * m;
-            b[0] = scale * accc[2 * (1 + 3 * m) + l];   /* zeta */
-            b[1] = scale * accs[2 * (2 + 2 * m) + l];   /* vz */
-            b[2] = scale * accc[2 * (2 + 3 * m) + l];   /* vx */
-            b[3] = scale * accc[2 * (3 + 3 * m) + l];   /* vz_rate */
-            b[4] = scale * accs[2 * (3 + 2 * m) + l];   /* vx_rate */
+            b[0] = scale * accc[lanes * (1 + 3 * m) + l];   /* zeta */
+            b[1] = scale * accs[lanes * (2 + 2 * m) + l];   /* vz */
+            b[2] = scale * accc[lanes * (2 + 3 * m) + l];   /* vx */
+            b[3] = scale * accc[lanes * (3 + 3 * m) + l];   /* vz_rate */
+            b[4] = scale * accs[lanes * (3 + 2 * m) + l];   /* vx_rate */
         }
     }
 }
@@ -353,6 +513,20 @@ void sk_station_waves_eval(sk_station_waves *s, double t, double travel, double 
     out[nb + 1] = s->energy_omega;
     for (j = 0; j < n; j++) s->psi[j] = omega[j] * t - s->kc[j] * travel - phase[j];
     sk_sincos_n(n, s->psi, s->sps, s->cps);
+#if SK_SW_AVX2
+    if (s->kernel == KERNEL_AVX2) {
+        for (p = 0; p < s->nquad; p += 2) {   /* two quads at a time, the odd last one alone */
+            double accc[8 * NQC(SK_SW_MAX_BASIS)], accs[8 * NQS(SK_SW_MAX_BASIS)];
+            int nq = p + 2 <= s->nquad ? 2 : 1;
+            ax_quad_phases(nq, nn, s->acp + (size_t)p * 4 * nn, s->asp + (size_t)p * 4 * nn,
+                           s->cps, s->sps, s->pc, s->ps);
+            ax_row_sums(nq, nqc, nn, s->coef_c, s->pc, accc);
+            ax_row_sums(nq, nqs, nn, s->coef_s, s->ps, accs);
+            group_outputs(4 * p, 4 * nq, ns, nb, scale, accc, accs, out);
+        }
+        return;
+    }
+#endif
     for (j = 0; j < n; j++) {
         s->cpd[2 * j] = s->cpd[2 * j + 1] = s->cps[j];
         s->spd[2 * j] = s->spd[2 * j + 1] = s->sps[j];
@@ -363,7 +537,7 @@ void sk_station_waves_eval(sk_station_waves *s, double t, double travel, double 
                     s->spd, s->pc, s->ps);
         row_sums(nqc, n, s->coef_c, s->pc, accc);
         row_sums(nqs, n, s->coef_s, s->ps, accs);
-        pair_outputs(p, ns, nb, scale, accc, accs, out);
+        group_outputs(2 * p, 2, ns, nb, scale, accc, accs, out);
     }
 }
 

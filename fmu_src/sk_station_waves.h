@@ -38,6 +38,12 @@ int sk_station_waves_setup(sk_station_waves **sw, int n, const double *amp,
 void sk_station_waves_eval(sk_station_waves *sw, double t, double travel, double speed,
                            double scale, double *out);
 
+/* The kernel setup chose for *sw: "avx2-fma" (x86 CPU with AVX2 and FMA, four stations per
+ * register, fused multiply-adds), "sse2" (the fallback, two stations per register; forced by
+ * the environment variable SK_STATION_WAVES_NO_AVX2 set to anything but "" or "0" when the
+ * instance is set up), "scalar" (no SSE2: the sse2 values bit for bit); "none" for NULL. */
+const char *sk_station_waves_kernel(const sk_station_waves *sw);
+
 /* Free *sw and set it to NULL (NULL is fine). */
 void sk_station_waves_free(sk_station_waves **sw);
 
