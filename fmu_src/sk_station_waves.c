@@ -11,21 +11,27 @@
  * speed through w_e = w - kc U and are recomputed, with sum a^2 |w_e|, when it changes.
  *
  * The sums are a matrix product (stations x components) x (components x 3 + 5 M), bound by
- * the multiply-adds.  Every kernel sums each station's quantity in the order of j, one station
- * per SIMD lane (no horizontal sums); setup picks one per instance (sk_station_waves_kernel):
+ * the multiply-adds: the 3 + 5 M coefficient rows are independent functions of the
+ * components (no sum follows from the others), the phasors cost 4 operations per station and
+ * component against 3 + 5 M, and a recurrence over stations or calls would cost the same
+ * complex multiplication, so the lever is the width of the SIMD lanes.  Every kernel sums each
+ * station's quantity in the order of j, one station per SIMD lane (no horizontal sums);
+ * setup picks one per instance (sk_station_waves_kernel):
  *
  * "avx2-fma" (x86 with GCC >= 5 or clang >= 4, chosen at run time when the CPU has AVX2 and
- *   FMA; __attribute__((target)) on its functions, so the rest of the file and the FMU stay
- *   baseline x86-64): four stations per 256-bit register, the stations in quads (ac, as of
- *   stations 4q..4q + 3 side by side, the last quad padded with zeros), two quads at a time
- *   against row blocks of 6 quantities (12 accumulators; each coefficient, stored once,
- *   broadcast to both quads), the phasors a cos(phi), a sin(phi) of the 8 stations computed
- *   once per component into a scratch.  Fused multiply-adds: each product is not rounded
- *   before its addition, so the values differ from the fallback's by round-off (at most
- *   ~ (n + 2) eps sum_j |coefficient_j| a_j per quantity; tests/test_station_waves_fast_path.py).
- * "sse2" (the fallback, and the only kernel when the environment variable
- *   SK_STATION_WAVES_NO_AVX2 is set to anything but "" or "0" at setup, for testing): two
- *   stations per SSE2 register, the tables by station pairs (the odd last station paired
+ *   FMA; __attribute__((target)) on its functions only, so the rest of the file and of the
+ *   FMU stay baseline x86-64): four stations per 256-bit register, the tables by station
+ *   quads (ac, as of stations 4q..4q + 3 side by side, the last quad padded with zeros), two
+ *   quads at a time against row blocks of 6 quantities (12 accumulators in registers), the
+ *   coefficients stored once by component (n, 3 + 5 M rows) and broadcast, the phasors of
+ *   the 8 stations computed once per component into a scratch.  Fused multiply-adds (the
+ *   products are not rounded before their additions), so the values differ from the
+ *   fallback's by round-off: at most 2 (n + 5) u r sum_j |c_j| a_j for a quantity of
+ *   coefficients c_j (u = 2^-53, r the ramp factor; derived and asserted in
+ *   tests/test_station_waves_fast_path.py).
+ * "sse2" (the fallback; the only kernel when the environment variable
+ *   SK_STATION_WAVES_NO_AVX2 is set, to anything but "" or "0", when an instance is set up):
+ *   two stations per SSE2 register, the tables by station pairs (the odd last station paired
  *   with zeros), the coefficients and phasors duplicated in both lanes, row blocks of 8, 4, 1.
  * "scalar" (compilers without SSE2) runs the sse2 loops lane by lane: the same values bit
  *   for bit, and the same operations in the same order as the straightforward per-station
@@ -71,9 +77,9 @@ struct sk_station_waves {
     double *kc, *cmu;     /* (n) k cos mu, cos mu */
     double *acp, *asp;    /* sse2/scalar: (npair, n, 2) a cos / a sin of kc x_i, stations 2p,
                            * 2p + 1; avx2: (nquad, n, 4), stations 4q..4q + 3 */
-    double *coef_c;       /* (NQC, n, lanes) coefficients of a cos(phi) at coef_speed, stored
-                           * lanes = 2 times (sse2/scalar) or once (avx2) */
-    double *coef_s;       /* (NQS, n, lanes) coefficients of a sin(phi) */
+    double *coef_c;       /* coefficients of a cos(phi) at coef_speed: (NQC, n, 2), each
+                           * twice (sse2/scalar), or (n, NQC) (avx2) */
+    double *coef_s;       /* coefficients of a sin(phi): (NQS, n, 2) or (n, NQS) */
     double *psi, *cps, *sps;   /* (n) psi_j, its cos and sin: scratch */
     double *cpd, *spd;    /* (n, 2) cos, sin of psi_j, twice (sse2/scalar): scratch */
     double *pc, *ps;      /* (n, 2) (sse2/scalar) or (n, 8) (avx2) a cos / a sin of phi of
@@ -246,10 +252,15 @@ static void coefficients(sk_station_waves *s, double speed)
 {
     int n = s->n, nb = s->nb, m, j;
     const double *amp = s->key, *omega = s->key + (size_t)n;
-    size_t nn = (size_t)n, lanes = s->kernel == KERNEL_AVX2 ? 1 : 2;
+    size_t nn = (size_t)n, qc = 2 * nn, qs = 2 * nn, jc = 2, js = 2;   /* strides */
     double eo = 0.0;
-#define CC(q) s->coef_c[((size_t)(q) * nn + (size_t)j) * lanes]
-#define CS(q) s->coef_s[((size_t)(q) * nn + (size_t)j) * lanes]
+#define CC(q) s->coef_c[(size_t)(q) * qc + (size_t)j * jc]
+#define CS(q) s->coef_s[(size_t)(q) * qs + (size_t)j * js]
+    if (s->kernel == KERNEL_AVX2) {
+        qc = qs = 1;
+        jc = (size_t)NQC(nb);
+        js = (size_t)NQS(nb);
+    }
     for (j = 0; j < n; j++) {
         double w = omega[j], kc = s->kc[j], we = w - kc * speed;
         eo += amp[j] * amp[j] * fabs(we);
@@ -267,7 +278,7 @@ static void coefficients(sk_station_waves *s, double speed)
     }
 #undef CC
 #undef CS
-    if (lanes == 2) {
+    if (s->kernel != KERNEL_AVX2) {
         for (j = 0; j < 2 * NQC(nb) * n; j += 2) s->coef_c[j + 1] = s->coef_c[j];
         for (j = 0; j < 2 * NQS(nb) * n; j += 2) s->coef_s[j + 1] = s->coef_s[j];
     }
@@ -380,10 +391,10 @@ static void row_sums(int nrows, int n, const double *coef, const double *p, doub
 }
 
 #if SK_SW_AVX2
-/* the avx2 kernel.  acc[8 r + 4 q + l] (two quads) or acc[4 r + l] (one) = sum_j c[r][j]
- * p[j][4 q + l] for the rows r of a block (row stride n) and the lanes l of quad q, in the
- * order of j (fused multiply-adds): blocks of 6, 4, 2, 1 rows (two quads) or 12, 4, 1 (one),
- * all the accumulators in registers (at most 12 of the 16) */
+/* the avx2 kernel.  acc[8 r + 4 q + l] (two quads) or acc[4 r + l] (one) = sum_j c[j][r]
+ * p[j][4 q + l] for the rows r of a block (c: stride nr per component) and the lanes l of
+ * quad q, in the order of j (fused multiply-adds): blocks of 6, 4, 2, 1 rows (two quads) or
+ * 12, 4, 1 (one), all the accumulators in registers (at most 12 of the 16) */
 #define AX_REP1(X) X(0)
 #define AX_REP2(X) X(0) X(1)
 #define AX_REP4(X) X(0) X(1) X(2) X(3)
@@ -391,34 +402,40 @@ static void row_sums(int nrows, int n, const double *coef, const double *p, doub
 #define AX_REP12(X) X(0) X(1) X(2) X(3) X(4) X(5) X(6) X(7) X(8) X(9) X(10) X(11)
 #define AX_ZERO2(r) __m256d a##r##_0 = _mm256_setzero_pd(), a##r##_1 = _mm256_setzero_pd();
 #define AX_MAC2(r) {                                                                         \
-        __m256d cb = _mm256_broadcast_sd(c + (size_t)(r) * nn + j);                          \
+        __m256d cb = _mm256_broadcast_sd(cj + (r));                                          \
         a##r##_0 = _mm256_fmadd_pd(cb, p0, a##r##_0);                                        \
         a##r##_1 = _mm256_fmadd_pd(cb, p1, a##r##_1);                                        \
     }
 #define AX_STORE2(r) _mm256_storeu_pd(acc + 8 * (r), a##r##_0);                               \
     _mm256_storeu_pd(acc + 8 * (r) + 4, a##r##_1);
 #define AX_BLOCK2(NAME, REP)                                                                 \
-    static SK_SW_TARGET void NAME(size_t nn, const double *c, const double *p, double *acc)  \
+    static SK_SW_TARGET void NAME(size_t nn, size_t nr, const double *c, const double *p,    \
+                                  double *acc)                                               \
     {                                                                                        \
         size_t j;                                                                            \
+        const double *cj = c;                                                                \
         REP(AX_ZERO2)                                                                        \
         for (j = 0; j < nn; j++) {                                                           \
             __m256d p0 = _mm256_load_pd(p + 8 * j), p1 = _mm256_load_pd(p + 8 * j + 4);      \
             REP(AX_MAC2)                                                                     \
+            cj += nr;                                                                        \
         }                                                                                    \
         REP(AX_STORE2)                                                                       \
     }
 #define AX_ZERO1(r) __m256d a##r = _mm256_setzero_pd();
-#define AX_MAC1(r) a##r = _mm256_fmadd_pd(_mm256_broadcast_sd(c + (size_t)(r) * nn + j), p0, a##r);
+#define AX_MAC1(r) a##r = _mm256_fmadd_pd(_mm256_broadcast_sd(cj + (r)), p0, a##r);
 #define AX_STORE1(r) _mm256_storeu_pd(acc + 4 * (r), a##r);
 #define AX_BLOCK1(NAME, REP)                                                                 \
-    static SK_SW_TARGET void NAME(size_t nn, const double *c, const double *p, double *acc)  \
+    static SK_SW_TARGET void NAME(size_t nn, size_t nr, const double *c, const double *p,    \
+                                  double *acc)                                               \
     {                                                                                        \
         size_t j;                                                                            \
+        const double *cj = c;                                                                \
         REP(AX_ZERO1)                                                                        \
         for (j = 0; j < nn; j++) {                                                           \
             __m256d p0 = _mm256_load_pd(p + 8 * j);                                           \
             REP(AX_MAC1)                                                                     \
+            cj += nr;                                                                        \
         }                                                                                    \
         REP(AX_STORE1)                                                                       \
     }
@@ -430,39 +447,51 @@ AX_BLOCK1(ax_rows12x1, AX_REP12)
 AX_BLOCK1(ax_rows4x1, AX_REP4)
 AX_BLOCK1(ax_rows1x1, AX_REP1)
 
-/* all rows (nrows, stride n) of coef against the phasors of nq = 1 or 2 quads */
+/* all rows (coef: n x nrows) against the phasors of nq = 1 or 2 quads */
 static SK_SW_TARGET void ax_row_sums(int nq, int nrows, size_t nn, const double *coef,
                                      const double *p, double *acc)
 {
     int r = 0;
+    size_t nr = (size_t)nrows;
     if (nq == 2) {
-        for (; r + 6 <= nrows; r += 6) ax_rows6x2(nn, coef + (size_t)r * nn, p, acc + 8 * r);
-        for (; r + 4 <= nrows; r += 4) ax_rows4x2(nn, coef + (size_t)r * nn, p, acc + 8 * r);
-        for (; r + 2 <= nrows; r += 2) ax_rows2x2(nn, coef + (size_t)r * nn, p, acc + 8 * r);
-        for (; r < nrows; r++) ax_rows1x2(nn, coef + (size_t)r * nn, p, acc + 8 * r);
+        for (; r + 6 <= nrows; r += 6) ax_rows6x2(nn, nr, coef + r, p, acc + 8 * r);
+        for (; r + 4 <= nrows; r += 4) ax_rows4x2(nn, nr, coef + r, p, acc + 8 * r);
+        for (; r + 2 <= nrows; r += 2) ax_rows2x2(nn, nr, coef + r, p, acc + 8 * r);
+        for (; r < nrows; r++) ax_rows1x2(nn, nr, coef + r, p, acc + 8 * r);
     } else {
-        for (; r + 12 <= nrows; r += 12) ax_rows12x1(nn, coef + (size_t)r * nn, p, acc + 4 * r);
-        for (; r + 4 <= nrows; r += 4) ax_rows4x1(nn, coef + (size_t)r * nn, p, acc + 4 * r);
-        for (; r < nrows; r++) ax_rows1x1(nn, coef + (size_t)r * nn, p, acc + 4 * r);
+        for (; r + 12 <= nrows; r += 12) ax_rows12x1(nn, nr, coef + r, p, acc + 4 * r);
+        for (; r + 4 <= nrows; r += 4) ax_rows4x1(nn, nr, coef + r, p, acc + 4 * r);
+        for (; r < nrows; r++) ax_rows1x1(nn, nr, coef + r, p, acc + 4 * r);
     }
 }
 
-/* pc, ps (n, 8) of nq quads (tables ac, as at stride 4 n) from the phasors cos, sin psi_j */
+/* pc, ps (n, 8) of nq = 1 or 2 quads (tables ac, as at stride 4 n) from cos, sin psi_j */
 static SK_SW_TARGET void ax_quad_phases(int nq, size_t nn, const double *ac, const double *as,
                                         const double *cps, const double *sps, double *pc,
                                         double *ps)
 {
-    size_t j, q;
-    for (j = 0; j < nn; j++) {
-        __m256d cp = _mm256_broadcast_sd(cps + j), sp = _mm256_broadcast_sd(sps + j);
-        for (q = 0; q < (size_t)nq; q++) {
-            __m256d c = _mm256_load_pd(ac + 4 * (q * nn + j));
-            __m256d s = _mm256_load_pd(as + 4 * (q * nn + j));
-            _mm256_store_pd(pc + 8 * j + 4 * q, _mm256_fmadd_pd(c, cp, _mm256_mul_pd(s, sp)));
-            _mm256_store_pd(ps + 8 * j + 4 * q, _mm256_fmsub_pd(s, cp, _mm256_mul_pd(c, sp)));
+    size_t j;
+    const double *ac1 = ac + 4 * nn, *as1 = as + 4 * nn;
+    if (nq == 2) {
+        for (j = 0; j < nn; j++) {
+            __m256d cp = _mm256_broadcast_sd(cps + j), sp = _mm256_broadcast_sd(sps + j);
+            __m256d c0 = _mm256_load_pd(ac + 4 * j), s0 = _mm256_load_pd(as + 4 * j);
+            __m256d c1 = _mm256_load_pd(ac1 + 4 * j), s1 = _mm256_load_pd(as1 + 4 * j);
+            _mm256_store_pd(pc + 8 * j, _mm256_fmadd_pd(c0, cp, _mm256_mul_pd(s0, sp)));
+            _mm256_store_pd(pc + 8 * j + 4, _mm256_fmadd_pd(c1, cp, _mm256_mul_pd(s1, sp)));
+            _mm256_store_pd(ps + 8 * j, _mm256_fmsub_pd(s0, cp, _mm256_mul_pd(c0, sp)));
+            _mm256_store_pd(ps + 8 * j + 4, _mm256_fmsub_pd(s1, cp, _mm256_mul_pd(c1, sp)));
+        }
+    } else {
+        for (j = 0; j < nn; j++) {
+            __m256d cp = _mm256_broadcast_sd(cps + j), sp = _mm256_broadcast_sd(sps + j);
+            __m256d c0 = _mm256_load_pd(ac + 4 * j), s0 = _mm256_load_pd(as + 4 * j);
+            _mm256_store_pd(pc + 8 * j, _mm256_fmadd_pd(c0, cp, _mm256_mul_pd(s0, sp)));
+            _mm256_store_pd(ps + 8 * j, _mm256_fmsub_pd(s0, cp, _mm256_mul_pd(c0, sp)));
         }
     }
 }
+
 #undef AX_REP1
 #undef AX_REP2
 #undef AX_REP4
@@ -480,8 +509,8 @@ static SK_SW_TARGET void ax_quad_phases(int nq, size_t nn, const double *ac, con
 
 /* the outputs of stations first + l (l < lanes, first + l < ns) from their sums
  * (acc[lanes r + l] of row r) */
-static void group_outputs(int first, int lanes, int ns, int nb, double scale,
-                          const double *accc, const double *accs, double *out)
+static inline void group_outputs(int first, int lanes, int ns, int nb, double scale,
+                                 const double *accc, const double *accs, double *out)
 {
     int l, m, nq = 3 + 5 * nb;
     for (l = 0; l < lanes && first + l < ns; l++) {

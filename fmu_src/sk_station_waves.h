@@ -9,11 +9,16 @@
  * horizontal surface velocities and their rates, each component split over the bases by its
  * Lagrange weights w_m(k_j).  Station quantities are multiplied by `scale` (the start-up
  * ramp).  Cost per call: one sin/cos per component (two per SSE2 register), then per station
- * and component the phasor (a precomputed factor times the component's: 4 multiplications,
- * 2 additions) and 3 + 5 M multiply-adds, two stations per SSE2 register: at 40 stations,
- * 50 components, M = 5 about 7.5 us (2.4 x the scalar loop it replaced, the same values bit
- * for bit), ~20 % above the bound of SSE2 without FMA (3 multiplications or additions per
- * cycle: the 56 000 multiply-adds and the phasors take 6.3 us at 3.3 GHz).
+ * and component the phasor (a precomputed factor times the component's) and 3 + 5 M
+ * multiply-adds, by the kernel setup chose (sk_station_waves_kernel, sk_station_waves.c).
+ * At 40 stations, 50 components, M = 5 (bench/bench_nonlinear.py FILL_HARNESS, 3.4 GHz,
+ * -O2): "avx2-fma" 3.2 us, 46k instructions (four stations per register, fused; its 14 000
+ * FMAs take 2.05 us, at the bound of two a cycle; the phasors 0.3 us, the output scatter
+ * 0.35, the sin/cos and the rest 0.4); the "sse2" fallback 7.4 us, 128k instructions (two
+ * stations per register, the values of the scalar loop bit for bit; ~20 % above the bound
+ * of SSE2 without FMA, 3 multiplications or additions a cycle).  11 stations: 1.13 us and
+ * 2.45 us.  In the 40-strip FMU (one fill a step, ROS2) 42k instructions a step, 124k with
+ * the fallback.
  */
 #ifndef SK_STATION_WAVES_H
 #define SK_STATION_WAVES_H
