@@ -12,7 +12,8 @@ the 8 stations (two quads) or 2 (a pair) of a kernel step (padded lanes, a lone 
 odd and tiny component counts, no sea at all, and basis counts whose row blocks are not the
 M = 5 ones (M = 1, 2, 3, 4, 16: every row block of either kernel). Compiled with -Wall
 -Wextra -Werror -pedantic under AddressSanitizer and UndefinedBehaviorSanitizer (the avx2
-kernel's aligned loads fault on a misaligned table)."""
+kernel's aligned loads fault on a misaligned table); -DSK_SW_NO_AVX2 leaves the avx2 kernel
+out."""
 
 from __future__ import annotations
 
@@ -71,8 +72,10 @@ def builds(tmp_path_factory):
     (d / "harness.c").write_text(HARNESS)
     (d / "probe.c").write_text(KERNEL_PROBE)
     exes = {}
-    for label, flags in (("simd", []), ("scalar", ["-U__SSE2__"])):
-        for prog in ("harness", "probe"):
+    for label, flags, progs in (("simd", [], ("harness", "probe")),
+                                ("scalar", ["-U__SSE2__"], ("harness", "probe")),
+                                ("no_avx2", ["-DSK_SW_NO_AVX2"], ("probe",))):
+        for prog in progs:
             exe = d / f"{prog}_{label}"
             res = subprocess.run([cc, "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic",
                                   "-g", "-O1", *flags, "-fsanitize=address,undefined",
@@ -154,6 +157,7 @@ def test_kernel_choice_and_the_switch_to_the_fallback(builds):
     # the probe reports the kernel of its instance, then "none" after freeing it
     assert _kernel(builds, "scalar") == ["scalar", "none"]          # no SSE2: never avx2
     assert _kernel(builds, "simd", "1") == ["sse2", "none"]          # forced fallback
+    assert _kernel(builds, "no_avx2") == ["sse2", "none"]            # compiled out
     expect = "avx2-fma" if _cpu_has_avx2_fma() else "sse2"
     assert _kernel(builds, "simd") == [expect, "none"]
     assert _kernel(builds, "simd", "0") == [expect, "none"]          # "0" and "": not forced
