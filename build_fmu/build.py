@@ -65,16 +65,26 @@ def model_identifier(name: str) -> str:
 
 def _integrator_text(model) -> str:
     """The documentation's sentence on the model's Co-Simulation integrator."""
-    from seakeep_model.motion.timedomain import model_integrator
+    from seakeep_model.motion.timedomain import model_integrator, model_w_max_age
 
+    w_policy = (f"W the exact Jacobian evaluated at the start of a step and kept for "
+                f"{model_w_max_age(model)} steps, re-evaluated when ship.speed or a parameter "
+                "changes and when a state is saved or restored")
+    ros2 = ("the linearly implicit W-method ROS2 (Verwer et al. 1999, with gamma = 1 - "
+            "1/sqrt(2): order 2 for any matrix W, L-stable with the exact Jacobian): two "
+            "evaluations of the right-hand side per step, no iteration, on the matrix I - "
+            "gamma h W")
+    if model_integrator(model) == "lam3":
+        return ("Co-Simulation steps with LAM3, the Adams-Moulton method of order 3 made "
+                "linearly implicit with a matrix W (I - 5/12 h W; order 3 for any W, "
+                "Adams-Bashforth 3 for W = 0; for models that are not stiff): ONE evaluation "
+                "of the right-hand side per step, at the communication point (shared with the "
+                "outputs), no iteration; " + w_policy + "; a step without a history of two "
+                "(the first two, after a change of step size or of any input, a saved or "
+                "restored state) is one step of " + ros2)
     if model_integrator(model) == "ros2":
-        return ("Co-Simulation steps with the linearly implicit W-method ROS2 (Verwer et al. "
-                "1999, with gamma = 1 - 1/sqrt(2): order 2 for any matrix W, L-stable with the "
-                "exact Jacobian): two evaluations of the right-hand side per step, no "
-                "iteration, on the matrix I - gamma h W, W the exact Jacobian (sparse-ordered "
-                "LU) evaluated at the start of a step and kept for 20 steps, refactorised when "
-                "the step size changes, re-evaluated when ship.speed or a parameter changes "
-                "and when a state is saved or restored")
+        return ("Co-Simulation steps with " + ros2 + " (sparse-ordered LU), " + w_policy
+                + ", refactorised when the step size changes")
     return ("Co-Simulation steps with a 2-stage SDIRK (gamma = 1 - 1/sqrt(2): L-stable, order "
             "2), simplified Newton iterations to 1e-12 of the stage terms on the matrix "
             "I - gamma h J (the exact Jacobian, sparse-ordered LU), reused from step to step "

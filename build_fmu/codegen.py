@@ -20,7 +20,7 @@ from build_fmu.variables import ROLES, VariableTable
 from seakeep_model.motion.timedomain import model_integrator, model_w_max_age
 
 # sk_model.integrator (fmu_src/sk_model.h) of each model.info["integrator"]
-_INTEGRATOR_C = {"sdirk2": "SK_INT_SDIRK2", "ros2": "SK_INT_ROS2"}
+_INTEGRATOR_C = {"sdirk2": "SK_INT_SDIRK2", "ros2": "SK_INT_ROS2", "lam3": "SK_INT_LAM3"}
 
 PREFIX = "skm_"
 FUNCTIONS = ("ode", "ode_jac_x", "out")
@@ -200,8 +200,9 @@ def event_functions(model) -> list:
 
 
 def has_out_ode(model) -> bool:
-    """Whether the FMU of `model` gets skm_out_ode (`out_ode_function`): ROS2 models."""
-    return model_integrator(model) == "ros2"
+    """Whether the FMU of `model` gets skm_out_ode (`out_ode_function`): the ROS2 and LAM3
+    models (their step's first evaluation is at the communication point)."""
+    return model_integrator(model) in ("ros2", "lam3")
 
 
 def out_ode_function(model):

@@ -477,6 +477,9 @@ int sk_set(sk_instance *s, const char *fn, unsigned int vr, int type, double val
         return error(s, "%s: variable '%s': value %g is above its maximum %g", fn, var->name,
                      value, var->max);
     if (check_role(s, fn, var, value) != SK_OK) return SK_ERROR;
+    /* the value it has, bit for bit (importers set every input before every step): nothing
+     * changes, so the outputs, the wave fill and the integrator's history stay valid */
+    if (memcmp(&value, &s->v[var->offset], sizeof value) == 0) return SK_OK;
     if (var->offset == m->role[SK_ROLE_SHIP_SPEED] && value != s->v[var->offset]) {
         s->travel_ref = travel_at(s, s->time);   /* speed changes: rebase the travel */
         s->travel_t = s->time;
@@ -484,6 +487,8 @@ int sk_set(sk_instance *s, const char *fn, unsigned int vr, int type, double val
     }
     if (var->causality == SK_C_PARAMETER && value != s->v[var->offset])
         sk_sdirk_invalidate(&s->sdirk);          /* ... and on the parameters */
+    if (var->causality == SK_C_INPUT && value != s->v[var->offset])
+        sk_sdirk_forget_history(&s->sdirk);      /* LAM3's f_{n-1}, f_{n-2}: old inputs */
     s->v[var->offset] = value;
     s->dirty = 1;
     s->fill_valid = 0;
@@ -624,7 +629,7 @@ int sk_get_derivatives(sk_instance *s, double *dx, size_t nx)
  * the fill at ti is normally the one of the previous substep's end, kept by fill(). */
 static int advance(sk_instance *s, double ti, double sub, double tend)
 {
-    int rc, ros2 = s->m->integrator == SK_INT_ROS2;
+    int rc, ros2 = s->m->integrator != SK_INT_SDIRK2;   /* ROS2 or LAM3 */
     double te;
     if (s->sea.n > 0) {      /* the wave runtime may share work between the two stages */
         double ts[2];
@@ -633,7 +638,11 @@ static int advance(sk_instance *s, double ti, double sub, double tend)
                              ros2 ? sub : sk_sdirk_stage_interval(sub),
                              role(s, SK_ROLE_SHIP_SPEED, 0.0));
     }
-    if (ros2) {
+    if (s->m->integrator == SK_INT_LAM3) {
+        rc = sk_lam3_step(&s->sdirk, rhs_first_cb, rhs_cb, jac_cb, s, ti, sub, tend,
+                           s->v + OFF_X(s->m));
+        te = tend;
+    } else if (ros2) {
         rc = sk_ros2_step(&s->sdirk, rhs_first_cb, rhs_cb, jac_cb, s, ti, sub, tend,
                           s->v + OFF_X(s->m));
         te = tend;
@@ -667,13 +676,21 @@ static int advance_split(sk_instance *s, double ti, double sub, double tend, int
     return advance_split(s, mid, 0.5 * sub, tend, depth + 1, failed_at, smallest);
 }
 
+/* the model's Co-Simulation integrator, for messages */
+static const char *integrator_name(const sk_model *m)
+{
+    return m->integrator == SK_INT_ROS2 ? "ROS2" : m->integrator == SK_INT_LAM3 ? "LAM3"
+           : "SDIRK2";
+}
+
 /* what a failed substep's integrator code means (advance) */
 static const char *failure_reason(const sk_instance *s, int rc)
 {
-    int ros2 = s->m->integrator == SK_INT_ROS2;
     switch (rc) {
     case 1: return "Newton iterations did not converge";
-    case 3: return ros2 ? "singular ROS2 matrix I - gamma h W" : "singular Newton matrix";
+    case 3: return s->m->integrator == SK_INT_ROS2 ? "singular ROS2 matrix I - gamma h W"
+                   : s->m->integrator == SK_INT_LAM3 ? "singular matrix I - gamma h W (ROS2) "
+                   "or I - 5/12 h W (LAM3)" : "singular Newton matrix";
     case 4: return "model evaluation gave NaN or Inf";
     default: return "model evaluation failed";
     }
@@ -717,8 +734,7 @@ int sk_do_step(sk_instance *s, double t, double h)
              * simulate_fmu would retry a Discard forever) */
             return error(s, "fmiDoStep: %s (%s integrator) at t = %.9g s even with substeps "
                          "of %g s (%d halvings of %g s); the state is restored to t = %g s",
-                         failure_reason(s, rc),
-                         m->integrator == SK_INT_ROS2 ? "ROS2" : "SDIRK2",
+                         failure_reason(s, rc), integrator_name(m),
                          failed_at, smallest, SK_MAX_HALVINGS, sub, tt);
         }
     }
@@ -731,10 +747,10 @@ void sk_log_statistics(sk_instance *s)
 {
     const sk_sdirk *q = &s->sdirk;
     sk_log(s, SK_OK, "logAll", "integrator %s: %ld steps, %ld right-hand sides, %ld Jacobians, "
-           "%ld factorisations, %ld wave fills; model evaluations: %ld out_ode, %ld ode, "
-           "%ld out, %ld first stages from the out_ode cache",
-           s->m->integrator == SK_INT_ROS2 ? "ROS2" : "SDIRK2", q->n_steps, q->n_rhs, q->n_jac,
-           q->n_lu, s->n_fill, s->n_out_ode, s->n_ode, s->n_out, s->n_cached_stage);
+           "%ld factorisations, %ld wave fills, %ld ROS2 starts of LAM3; model evaluations: "
+           "%ld out_ode, %ld ode, %ld out, %ld first stages from the out_ode cache",
+           integrator_name(s->m), q->n_steps, q->n_rhs, q->n_jac, q->n_lu, s->n_fill,
+           q->n_start, s->n_out_ode, s->n_ode, s->n_out, s->n_cached_stage);
 }
 
 /* ---- state save / restore ------------------------------------------------------------- */

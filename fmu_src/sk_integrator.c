@@ -71,9 +71,18 @@ int sk_sdirk_init(sk_sdirk *s, int n)
     s->lx = calloc(nn * nn, sizeof(double));
     s->ux = calloc(nn * nn, sizeof(double));
     s->dinv = calloc(nn, sizeof(double));
+    s->f0 = calloc(nn, sizeof(double));
+    s->M2 = calloc(nn * nn, sizeof(double));
+    s->piv2 = calloc(nn, sizeof(int));
+    s->hist_x = calloc(nn, sizeof(double));
+    s->hist_f1 = calloc(nn, sizeof(double));
+    s->hist_f2 = calloc(nn, sizeof(double));
+    s->hist_d1 = calloc(nn, sizeof(double));
+    s->hist_d2 = calloc(nn, sizeof(double));
     if (!s->J || !s->M || !s->k1 || !s->k2 || !s->Y || !s->r || !s->z || !s->c || !s->piv
         || !s->ord || !s->gather || !s->lp || !s->up || !s->li || !s->ui || !s->lx || !s->ux
-        || !s->dinv) {
+        || !s->dinv || !s->f0 || !s->M2 || !s->piv2 || !s->hist_x || !s->hist_f1
+        || !s->hist_f2 || !s->hist_d1 || !s->hist_d2) {
         sk_sdirk_free(s);
         return -1;
     }
@@ -85,12 +94,24 @@ void sk_sdirk_free(sk_sdirk *s)
     free(s->J); free(s->M); free(s->k1); free(s->k2); free(s->Y); free(s->r); free(s->z);
     free(s->c); free(s->piv); free(s->ord); free(s->gather); free(s->lp); free(s->up);
     free(s->li); free(s->ui); free(s->lx); free(s->ux); free(s->dinv);
+    free(s->f0); free(s->M2); free(s->piv2); free(s->hist_x);
+    free(s->hist_f1); free(s->hist_f2); free(s->hist_d1); free(s->hist_d2);
     s->J = s->M = s->k1 = s->k2 = s->Y = s->r = s->z = s->c = s->lx = s->ux = s->dinv = NULL;
-    s->piv = s->ord = s->gather = s->lp = s->up = s->li = s->ui = NULL;
-    s->lu_valid = 0;
+    s->f0 = s->M2 = s->hist_x = s->hist_f1 = s->hist_f2 = s->hist_d1 = s->hist_d2 = NULL;
+    s->piv = s->ord = s->gather = s->lp = s->up = s->li = s->ui = s->piv2 = NULL;
+    s->lu_valid = s->lu2_valid = s->hist_n = 0;
 }
 
-void sk_sdirk_invalidate(sk_sdirk *s) { s->lu_valid = 0; s->lu_exact = 0; s->w_valid = 0; }
+void sk_sdirk_invalidate(sk_sdirk *s)
+{
+    s->lu_valid = 0;
+    s->lu_exact = 0;
+    s->w_valid = 0;
+    s->lu2_valid = 0;
+    s->hist_n = 0;
+}
+
+void sk_sdirk_forget_history(sk_sdirk *s) { s->hist_n = 0; }
 
 void sk_sdirk_set_affine(sk_sdirk *s, int nzero, const int *zero, const double *p)
 {
@@ -234,6 +255,7 @@ static int refresh_matrix(sk_sdirk *s, sk_jac_fn jac, void *ctx, double t, const
 {
     s->lu_valid = 0;
     s->lu_exact = 0;
+    s->lu2_valid = 0;
     if (jac(ctx, t, x, s->J)) return 2;
     s->n_jac++;
     if (factorise(s, gh)) return 3;
@@ -369,6 +391,21 @@ int sk_sdirk_step(sk_sdirk *s, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx, double t
  * reference; 0.05 % with SDIRK2) and 7 % of a parametric-roll growth.  Hence the default
  * 1 - 1/sqrt(2) (|R(-1e4)| = 5e-4: the stiff modes are still damped in one step). */
 
+/* W = J(t, x) when there is none or it is w_max_age steps old (both methods' factors are
+ * then stale); 0, or 2 if the Jacobian failed */
+static int refresh_w(sk_sdirk *s, sk_jac_fn jac, void *ctx, double t, const double *x)
+{
+    if (s->w_valid && s->w_age < s->w_max_age) return 0;
+    s->lu_valid = 0;
+    s->lu2_valid = 0;
+    s->w_valid = 0;
+    if (jac(ctx, t, x, s->J)) return 2;
+    s->n_jac++;
+    s->w_valid = 1;
+    s->w_age = 0;
+    return 0;
+}
+
 /* out := (I - gh W)^{-1} b with the present factors (out may not alias b) */
 static void solve_into(sk_sdirk *s, const double *b, double *out)
 {
@@ -385,14 +422,7 @@ int sk_ros2_step(sk_sdirk *s, sk_rhs_fn rhs0, sk_rhs_fn rhs, sk_jac_fn jac, void
     double gh = s->ros2_gamma * h, *k1 = s->k1, *k2 = s->k2, *f = s->r, *Y = s->Y;
     double chk = 0.0;
     if (n == 0) return 0;
-    if (!s->w_valid || s->w_age >= s->w_max_age) {     /* W = J(t, x) */
-        s->lu_valid = 0;
-        s->w_valid = 0;
-        if (jac(ctx, t, x, s->J)) return 2;
-        s->n_jac++;
-        s->w_valid = 1;
-        s->w_age = 0;
-    }
+    if (refresh_w(s, jac, ctx, t, x)) return 2;
     /* I - gamma h W with the same W when h changes: not when it changes by rounding only
      * (an importer's t_{n+1} - t_n varies by an ulp): the factors of gh' are those of the W'
      * = (gh' / gh) W, and order 2 holds for any W */
@@ -400,6 +430,7 @@ int sk_ros2_step(sk_sdirk *s, sk_rhs_fn rhs0, sk_rhs_fn rhs, sk_jac_fn jac, void
         if (factorise(s, gh)) return 3;
     if (rhs0(ctx, t, x, f)) return 2;
     s->n_rhs++;
+    memcpy(s->f0, f, (size_t)n * sizeof(double));
     solve_into(s, f, k1);
     for (i = 0; i < n; i++) Y[i] = x[i] + h * k1[i];
     if (rhs(ctx, t_end, Y, f)) return 2;
@@ -412,6 +443,76 @@ int sk_ros2_step(sk_sdirk *s, sk_rhs_fn rhs0, sk_rhs_fn rhs, sk_jac_fn jac, void
     }
     if (chk != 0.0) return 4;
     memcpy(x, Y, (size_t)n * sizeof(double));
+    s->w_age++;
+    s->n_steps++;
+    return 0;
+}
+
+/* ---- LAM3 (see sk_integrator.h) ------------------------------------------------------ */
+
+/* a step of increment d (n) taken with f (n) at its start, ending at t_end with x after the
+ * step size h: the newest entry of the history */
+static void push_history(sk_sdirk *s, const double *f, const double *d, double t_end,
+                         double h, const double *x)
+{
+    size_t bytes = (size_t)s->n * sizeof(double);
+    memcpy(s->hist_f2, s->hist_f1, bytes);
+    memcpy(s->hist_d2, s->hist_d1, bytes);
+    memcpy(s->hist_f1, f, bytes);
+    memcpy(s->hist_d1, d, bytes);
+    memcpy(s->hist_x, x, bytes);
+    s->hist_t = t_end;
+    s->hist_h = h;
+    if (s->hist_n < 2) s->hist_n++;
+}
+
+int sk_lam3_step(sk_sdirk *s, sk_rhs_fn rhs0, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx,
+                 double t, double h, double t_end, double *x)
+{
+    int n = s->n, i, rc;
+    double g2h = (5.0 / 12.0) * h, *f = s->r, *Y = s->Y, *c = s->c, chk = 0.0;
+    size_t bytes = (size_t)n * sizeof(double);
+    if (n == 0) return 0;
+    if (s->hist_n > 0 && (t != s->hist_t || fabs(h - s->hist_h) > 1e-10 * h
+                          || memcmp(x, s->hist_x, bytes) != 0))
+        s->hist_n = 0;                   /* not where the history ends */
+    if (s->hist_n < 2) {                 /* one ROS2 step, which leaves f(t, x) in f0 */
+        memcpy(s->z, x, bytes);
+        rc = sk_ros2_step(s, rhs0, rhs, jac, ctx, t, h, t_end, x);
+        if (rc) return rc;
+        for (i = 0; i < n; i++) s->k2[i] = x[i] - s->z[i];
+        push_history(s, s->f0, s->k2, t_end, h, x);
+        s->n_start++;
+        return 0;
+    }
+    if (refresh_w(s, jac, ctx, t, x)) return 2;
+    /* I - 5/12 h W, not refactorised for a step size that differs by rounding only (as
+     * ROS2: order 3 holds for any W) */
+    if (!s->lu2_valid || fabs(s->lu2_gh - g2h) > 1e-10 * g2h) {
+        int a, b;
+        s->lu2_valid = 0;
+        for (a = 0; a < n; a++)
+            for (b = 0; b < n; b++)
+                s->M2[a * n + b] = (a == b ? 1.0 : 0.0) - g2h * s->J[a * n + b];
+        s->n_lu++;
+        if (sk_lu_factor(n, s->M2, s->piv2)) return 3;
+        s->lu2_gh = g2h;
+        s->lu2_valid = 1;
+    }
+    if (rhs0(ctx, t, x, f)) return 2;
+    s->n_rhs++;
+    for (i = 0; i < n; i++)
+        c[i] = h * (23.0 * f[i] - 16.0 * s->hist_f1[i] + 5.0 * s->hist_f2[i]) / 12.0
+               - 2.0 * s->hist_d1[i] + s->hist_d2[i];
+    sk_lu_solve(n, s->M2, s->piv2, c);
+    for (i = 0; i < n; i++) {
+        c[i] += 2.0 * s->hist_d1[i] - s->hist_d2[i];     /* D_n */
+        Y[i] = x[i] + c[i];
+        chk += Y[i] * 0.0;               /* stays 0 unless some Y is Inf or NaN */
+    }
+    if (chk != 0.0) return 4;
+    memcpy(x, Y, bytes);
+    push_history(s, f, c, t_end, h, x);
     s->w_age++;
     s->n_steps++;
     return 0;

@@ -49,13 +49,31 @@ typedef struct {
     double ros2_gamma;          /* default 1 - 1/sqrt(2): L-stable, SDIRK2's stability
                                  * function, a 34 times smaller error on an oscillation than
                                  * Verwer et al.'s 1 + 1/sqrt(2) (see sk_integrator.c) */
+    double *f0;                 /* ROS2's first stage f(t, x) of its last step */
+    /* LAM3 (sk_lam3_step) shares W, its age and the statistics; its own matrix
+     * I - 5/12 h W is factorised densely (sk_lu_factor: its models have few states) */
+    double *M2;
+    int *piv2;
+    int lu2_valid;              /* M2 holds the factors for lu2_gh = 5/12 h */
+    double lu2_gh;
+    int hist_n;                 /* steps (0..2) of the history below, that of the steps ending
+                                 * at (hist_t, hist_x) with step hist_h (cleared by
+                                 * sk_sdirk_invalidate and sk_sdirk_forget_history) */
+    double hist_t, hist_h;
+    double *hist_x;             /* x_n */
+    double *hist_f1, *hist_f2;  /* f_{n-1}, f_{n-2} */
+    double *hist_d1, *hist_d2;  /* D_{n-1} = x_n - x_{n-1}, D_{n-2} */
+    long n_start;               /* statistics: LAM3 steps taken as ROS2 (no history) */
 } sk_sdirk;
 
 int sk_sdirk_init(sk_sdirk *s, int n);   /* 0 on success, -1 if out of memory */
 void sk_sdirk_free(sk_sdirk *s);
-/* Forget the factors (and ROS2's W): the next step evaluates the Jacobian and factorises again (call when
- * parameters, inputs the Jacobian depends on, or the state history change). */
+/* Forget the factors (and ROS2's W, and LAM3's history): the next step evaluates the
+ * Jacobian and factorises again (call when parameters, inputs the Jacobian depends on, or the
+ * state history change). */
 void sk_sdirk_invalidate(sk_sdirk *s);
+/* Forget LAM3's history only (call when an input changes: its next steps start anew). */
+void sk_sdirk_forget_history(sk_sdirk *s);
 
 /* Declare the model affine in the state (the Jacobian independent of x, and of everything
  * else that changes without sk_sdirk_invalidate) whenever p[zero[i]] == 0 for i < nzero
@@ -94,6 +112,29 @@ double sk_sdirk_stage_interval(double h);
  * Returns 0 on success (x advanced), 2 if the rhs or Jacobian failed, 3 if I - gamma h W is
  * singular, 4 if the model gave NaN or Inf (x unchanged but for 0). */
 int sk_ros2_step(sk_sdirk *s, sk_rhs_fn rhs0, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx,
+                 double t, double h, double t_end, double *x);
+
+/* LAM3: the Adams-Moulton method of order 3 made linearly implicit with the W of ROS2, for
+ * models whose right-hand side is expensive and not stiff: ONE evaluation of f per step, at
+ * the accepted point (where the FMU evaluates its outputs anyway: out_ode gives both), no
+ * iteration.  AM3, x_{n+1} = x_n + h (5/12 f_{n+1} + 8/12 f_n - 1/12 f_{n-1}), with f_{n+1}
+ * replaced by its quadratic extrapolation along the trajectory, 3 f_n - 3 f_{n-1} + f_{n-2},
+ * corrected by W (x_{n+1} - (3 x_n - 3 x_{n-1} + x_{n-2})).  In the increments D_k =
+ * x_{k+1} - x_k:
+ *     (I - 5/12 h W) d = h (23 f_n - 16 f_{n-1} + 5 f_{n-2}) / 12 - 2 D_{n-1} + D_{n-2}
+ *     D_n = 2 D_{n-1} - D_{n-2} + d,   x_{n+1} = x_n + D_n.
+ * The correction's argument, the third difference d, is O(h^3), so a W other than the
+ * Jacobian J changes f_{n+1} by (J - W) O(h^3): order 3 for ANY W.  W = 0 gives the explicit
+ * Adams-Bashforth 3; for a linear autonomous f and W = J it is AM3 exactly (stable for real
+ * h lambda > -6; on the imaginary axis |xi| = 1 + (h w)^4 / 24: an undamped oscillation
+ * grows by 1.3e-6 a step at h w = 0.075).  Not for stiff models: SDIRK2 and ROS2 are
+ * L-stable, this is not.  A step starts as one ROS2 step (2 evaluations, its own gamma and
+ * factors) until the history holds two steps: the first two, after sk_sdirk_invalidate or
+ * sk_sdirk_forget_history (an input changed: f_{n-1} then belongs to other inputs), after a
+ * step size different from the last by more than 1e-10 relative, or from a (t, x) that is
+ * not where the last step ended (bit for bit: a restored state, a failed step's retry).  W
+ * policy, rhs0, rhs, t_end and the return codes as sk_ros2_step. */
+int sk_lam3_step(sk_sdirk *s, sk_rhs_fn rhs0, sk_rhs_fn rhs, sk_jac_fn jac, void *ctx,
                  double t, double h, double t_end, double *x);
 
 /* LU with partial pivoting of the row-major n x n matrix A, in place; -1 if singular. */

@@ -99,7 +99,7 @@ typedef struct {
     void (*stations_release)(void **state);
     /* The Co-Simulation integrator (sk_integrator.h), chosen per model at build time from
      * model.info["integrator"] by codegen.py (designated initializer): SK_INT_SDIRK2 (the
-     * default, 0) or SK_INT_ROS2. */
+     * default, 0), SK_INT_ROS2 or SK_INT_LAM3 (one evaluation a step; ROS2 starts it). */
     int integrator;
     /* ROS2 models only (codegen.py, designated initializers): out_ode(x, u, p) -> (y, xdot),
      * the outputs and the derivatives in one CasADi function (common subexpressions shared:
@@ -111,7 +111,7 @@ typedef struct {
     int w_max_age;
 } sk_model;
 
-enum { SK_INT_SDIRK2 = 0, SK_INT_ROS2 = 1 };
+enum { SK_INT_SDIRK2 = 0, SK_INT_ROS2 = 1, SK_INT_LAM3 = 2 };
 
 extern const sk_model SK_MODEL;  /* defined in the generated model_data.c (const) */
 

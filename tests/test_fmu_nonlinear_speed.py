@@ -95,9 +95,10 @@ def test_calm_water_at_speed_runs_and_settles_to_the_steady_sinkage(built):
     # rad has decayed by more than 100 at 60 s
     assert abs(pitch_eq) < 1e-15
     assert np.max(np.abs(r["motion.pitch"][-200:])) < 6e-12
-    # the Python simulator with the FMU's scheme and step agrees along the whole run: same
-    # equations, same SDIRK2 step, Newton to 1e-10 vs 1e-12 (relative to 1 + |x|)
-    ds = simulate(model, T_END, DT, speed=SPEED, method="sdirk2")
+    # the Python simulator with the FMU's scheme (the model's own, LAM3) and step agrees
+    # along the whole run: same equations, same arithmetic to the rounding of the LUs
+    ds = simulate(model, T_END, DT, speed=SPEED)
+    assert ds.attrs["method"] == "lam3"
     np.testing.assert_allclose(r["motion.heave"], ds["motion.heave"].values, rtol=0,
                                atol=1e-12)
 

@@ -8,8 +8,9 @@ Checked on the generated sources of the 11-station nonlinear model (tests/nonlin
 model.info["integrator"] = "ros2", and model.info["w_max_age"] = 50: the per-model age of
 ROS2's W, sk_model.w_max_age) driven by a C harness through the FMI 2 API under
 ASan + UBSan: states and outputs bit for bit the same whether the outputs are read after
-every step or not, and when the cache is defeated (an input set to its own value before every
-step: the first stage then evaluates out_ode itself); the evaluation counts of the statistics
+every step or not, and when the cache is defeated (an input set to another value and back before
+every step: the first stage then evaluates out_ode itself; setting an input to the value it
+has is a no-op and keeps the cache); the evaluation counts of the statistics
 logged at fmi2Terminate; Model Exchange derivatives and outputs equal to the Python model's;
 skm_out_ode's values equal to those of ode and out; w_max_age from model.info into model_data.c
 (default 20) and into the Python simulator's ROS2.
@@ -118,7 +119,8 @@ static fmi2Component start(fmi2Type type, int sea, double amp, double omega, dou
 
 /* usage: harness cs SEA MODE N STEP AMP OMEGA HEADING SPEED
  *   MODE 0: doStep only; 1: read every output after each doStep; 2: also set wave.amplitude
- *   to its own value before each doStep (invalidates the cached point)
+ *   to amp + 1 and back to amp before each doStep (invalidates the cached point); 3: set it
+ *   to its own value (a no-op) before each doStep
  * prints the final values, then the statistics at fmi2Terminate
  *        harness me T AMP OMEGA HEADING SPEED X0 ... X(nx-1)
  * prints the derivatives then every output and state (derivatives asked first), and the
@@ -132,8 +134,10 @@ int main(int argc, char **argv)
         fmi2Component c = start(fmi2CoSimulation, sea, amp, atof(argv[7]), atof(argv[8]),
                                 atof(argv[9]));
         fmi2ValueReference avr = vr_of("wave.amplitude");
+        double other = amp + 1.0;
         for (i = 0; i < n; i++) {
-            if (mode == 2 && fmi2SetReal(c, &avr, 1, &amp) != fmi2OK) return 3;
+            if (mode == 2 && fmi2SetReal(c, &avr, 1, &other) != fmi2OK) return 3;
+            if (mode >= 2 && fmi2SetReal(c, &avr, 1, &amp) != fmi2OK) return 3;
             if (fmi2DoStep(c, (double)i * h, h, fmi2True) != fmi2OK) return 4;
             if (mode >= 1)
                 for (k = 0; k < SK_MODEL.nvars; k++) {
@@ -184,7 +188,10 @@ def model():
     nl = build_nonlinear_model(loads_hull(shallow_wigley(11)),
                                NonlinearOptions(sections_method="lewis", n_coarse=10))
     sm = getattr(nl, "model", nl)
-    assert model_integrator(sm) == "ros2"   # the nonlinear model's own integrator
+    # ROS2 here (the nonlinear model's own is LAM3, whose one evaluation a step is the same
+    # out_ode at the communication point: tests/test_integrator_lam3.py)
+    sm = dataclasses.replace(sm, info={**sm.info, "integrator": "ros2"})
+    assert model_integrator(sm) == "ros2"
     return sm
 
 
@@ -290,15 +297,19 @@ def test_results_do_not_depend_on_reading_outputs_and_counts(harness, sea):
 
 
 def test_defeated_cache_gives_the_same_bits(harness):
-    """wave.amplitude set to its own value before every step invalidates the point (as any
-    set does): every first stage evaluates out_ode itself (2 out_ode per step, none from the
-    cache) and the run is bit for bit that of the cached path (regular wave: its fill is the
-    same whether kept or recomputed)."""
-    base, _ = harness("cs", 0, 0, N_STEPS, DT, *WAVE, SPEED)
+    """wave.amplitude set to another value and back before every step invalidates the point
+    (as any change does): every first stage evaluates out_ode itself (2 out_ode per step, none
+    from the cache) and the run is bit for bit that of the cached path (regular wave: its fill
+    is the same whether kept or recomputed). Set to the value it has (importers set every
+    input every step), it is a no-op: the cache serves every first stage."""
+    base, st0 = harness("cs", 0, 0, N_STEPS, DT, *WAVE, SPEED)
     defeated, st = harness("cs", 0, 2, N_STEPS, DT, *WAVE, SPEED)
     assert _values(defeated) == _values(base)
     assert st["out_ode"] == 2 * N_STEPS + 1 and st["first stages"] == 0
     assert st["ode"] == N_STEPS
+    same, st3 = harness("cs", 0, 3, N_STEPS, DT, *WAVE, SPEED)
+    assert _values(same) == _values(base)
+    assert st3 == st0
 
 
 def test_model_exchange_derivatives_and_outputs_equal_the_python_model(harness, model):

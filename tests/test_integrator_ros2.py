@@ -13,13 +13,18 @@ y = (cos t, sin t, 1 + 0.5 sin 2t) from (1, 0, 1):
 from __future__ import annotations
 
 import dataclasses
-import math
 import re
-import subprocess
 
 import numpy as np
 import pytest
-from integrator_harness import compile_integrator_harness
+from integrator_harness import (
+    compile_integrator_harness,
+    exact,
+    f_problem,
+    harness_runner,
+    harness_source,
+    jac_problem,
+)
 from nonlinear_helpers import shallow_wigley
 
 from seakeep_model.errors import SeakeepError
@@ -34,91 +39,7 @@ from seakeep_model.motion.timedomain import (
 
 T_END = 2.0
 
-HARNESS = r"""
-#include <math.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-#include "sk_integrator.h"
-
-/* problem 0: the module's test problem (n = 3); 1: y' = LAMBDA y (n = 1), LAMBDA h = -1e4 */
-static int problem, wmode;
-static double LAMBDA;
-
-static int rhs(void *ctx, double t, const double *y, double *f)
-{
-    (void)ctx;
-    if (problem == 1) { f[0] = LAMBDA * y[0]; return 0; }
-    {
-        double r2 = y[0] * y[0] + y[1] * y[1], g = 1.0 + 0.5 * sin(2.0 * t);
-        f[0] = -y[1] * r2;
-        f[1] = y[0] * r2;
-        f[2] = -y[2] * y[2] + g * g + cos(2.0 * t);
-    }
-    return 0;
-}
-
-/* wmode 0: the exact Jacobian; 1: zero */
-static int jac(void *ctx, double t, const double *y, double *J)
-{
-    (void)ctx; (void)t;
-    if (problem == 1) { J[0] = wmode ? 0.0 : LAMBDA; return 0; }
-    memset(J, 0, 9 * sizeof(double));
-    if (wmode) return 0;
-    J[0] = -2.0 * y[0] * y[1];  J[1] = -(y[0] * y[0] + 3.0 * y[1] * y[1]);
-    J[3] = 3.0 * y[0] * y[0] + y[1] * y[1];  J[4] = 2.0 * y[0] * y[1];
-    J[8] = -2.0 * y[2];
-    return 0;
-}
-
-/* usage: harness PROBLEM WMODE MAXAGE H STEPS [INVALIDATE_EVERY [HALF_H_EVERY [GAMMA]]]
- * prints the final state, then the statistics steps rhs jac lu */
-int main(int argc, char **argv)
-{
-    sk_sdirk s;
-    double y[3] = {1.0, 0.0, 1.0}, t = 0.0, h;
-    int n, steps, i, inv = 0, alt = 0, rc;
-    if (argc < 6) return 2;
-    problem = atoi(argv[1]); wmode = atoi(argv[2]);
-    h = atof(argv[4]); steps = atoi(argv[5]);
-    if (argc > 6) inv = atoi(argv[6]);
-    if (argc > 7) alt = atoi(argv[7]);
-    LAMBDA = -1e4 / h;
-    n = problem == 1 ? 1 : 3;
-    if (sk_sdirk_init(&s, n)) return 2;
-    s.w_max_age = atoi(argv[3]);
-    if (argc > 8) s.ros2_gamma = atof(argv[8]);
-    for (i = 0; i < steps; i++) {
-        /* alt > 0: h / 2 every other alt steps; alt < 0: h (1 + 4e-16), an ulp off */
-        double hi = (alt > 0 && (i / alt) % 2) ? 0.5 * h
-                  : (alt < 0 && (i / -alt) % 2) ? h * (1.0 + 4e-16) : h;
-        if (inv && i % inv == inv - 1) sk_sdirk_invalidate(&s);
-        rc = sk_ros2_step(&s, rhs, rhs, jac, NULL, t, hi, t + hi, y);
-        if (rc) { printf("rc %d\n", rc); return 3; }
-        t += hi;
-    }
-    for (i = 0; i < n; i++) printf("%.17g ", y[i]);
-    printf("%ld %ld %ld %ld\n", s.n_steps, s.n_rhs, s.n_jac, s.n_lu);
-    sk_sdirk_free(&s);
-    return 0;
-}
-"""
-
-
-def exact(t: float) -> np.ndarray:
-    return np.array([math.cos(t), math.sin(t), 1.0 + 0.5 * math.sin(2.0 * t)])
-
-
-def f_problem(t: float, y: np.ndarray) -> np.ndarray:
-    r2 = y[0] ** 2 + y[1] ** 2
-    g = 1.0 + 0.5 * math.sin(2.0 * t)
-    return np.array([-y[1] * r2, y[0] * r2, -y[2] * y[2] + g * g + math.cos(2.0 * t)])
-
-
-def jac_problem(y: np.ndarray) -> np.ndarray:
-    return np.array([[-2.0 * y[0] * y[1], -(y[0] ** 2 + 3.0 * y[1] ** 2), 0.0],
-                     [3.0 * y[0] ** 2 + y[1] ** 2, 2.0 * y[0] * y[1], 0.0],
-                     [0.0, 0.0, -2.0 * y[2]]])
+HARNESS = harness_source("sk_ros2_step", "sk_sdirk_invalidate", -10000.0)
 
 
 def python_ros2(h: float, w: str = "exact", max_age: int = 20,
@@ -143,19 +64,7 @@ def ros2_r(z: complex, gamma: float) -> complex:
 
 @pytest.fixture(scope="module")
 def harness(tmp_path_factory):
-    exe = compile_integrator_harness(tmp_path_factory.mktemp("ros2"), HARNESS)
-
-    def run(problem: int, wmode: int, max_age: int, h: float, steps: int, *extra: int):
-        out = subprocess.run([str(exe), str(problem), str(wmode), str(max_age), repr(h),
-                              str(steps), *map(str, extra)],
-                             capture_output=True, text=True, timeout=60)
-        assert out.returncode == 0, out.stdout + out.stderr
-        w = out.stdout.split()
-        n = 1 if problem == 1 else 3
-        return np.array([float(v) for v in w[:n]]), dict(zip(
-            ("steps", "rhs", "jac", "lu"), (int(v) for v in w[n:]), strict=True))
-
-    return run
+    return harness_runner(compile_integrator_harness(tmp_path_factory.mktemp("ros2"), HARNESS))
 
 
 # ---- order, L-stability, C = Python ------------------------------------------------------
@@ -207,7 +116,7 @@ def test_c_step_equals_the_python_step_and_l_stability_in_c(harness):
     y_c, st = harness(0, 0, 20, 0.01, 200)
     y_py = python_ros2(0.01)
     assert np.max(np.abs(y_c - y_py)) < 1e-13
-    assert st == {"steps": 200, "rhs": 400, "jac": 10, "lu": 10}   # 2 rhs/step, W every 20
+    assert st == {"steps": 200, "rhs": 400, "jac": 10, "lu": 10, "starts": 0}   # 2 rhs/step, W every 20
     y_c, _ = harness(0, 1, 20, 0.01, 200)       # W = 0
     assert np.max(np.abs(y_c - python_ros2(0.01, "zero"))) < 1e-13
     y_c, _ = harness(0, 0, 20, 0.01, 200, 0, 0, ROS2_GAMMA_VERWER)
@@ -294,7 +203,7 @@ def _run_fmu(path: str, max_step: float = DT):
 
 def test_nonlinear_fmu_ros2_equals_python_and_counts(nonlinear):
     """In a regular head wave (1 m, 0.75 rad/s, lambda = 110 m ~ L) at 5 m/s for 40 s:
-    (1) the FMU's ROS2 and the Python simulator's "ros2" (the model's default now) agree to
+    (1) the FMU's ROS2 and the Python simulator's "ros2" (the model's default until LAM3) agree to
     1e-12 m (same equations, same W policy, the same arithmetic; the C and Python station
     seas and the LUs differ by rounding, ~1e-15 of the 0.5 m heave per step);
     (2) 2 right-hand sides per step exactly, a Jacobian every w_max_age (the model's

@@ -42,10 +42,11 @@ def test_chunks_give_the_inputs_of_the_whole_run(model):
 
 
 def test_chunked_run_equals_one_chunk_and_holds_less(model, monkeypatch):
-    """A ROS2 run with chunks of 16 points gives the states and outputs of a run with one
-    chunk (1e-12 of each quantity's range: the inputs agree to rounding), and its traced
-    Python/numpy memory peak is lower by at least half the run's whole input array (the
-    one-chunk run holds all inputs at once, and their temporaries)."""
+    """A LAM3 run (the nonlinear model's own; ROS2 starts it) with chunks of 16 points gives
+    the states and outputs of a run with one chunk (1e-12 of each quantity's range: the inputs
+    agree to rounding), and its traced Python/numpy memory peak is lower by at least half the
+    run's whole input array (the one-chunk run holds all inputs at once, and their
+    temporaries)."""
     t_end, dt = 60.0, 0.05
     full_inputs = (round(t_end / dt) + 1) * model.nu * 8
     timedomain.simulate(model, 1.0, dt, waves=SEA, speed=5.0)   # imports, caches
@@ -60,7 +61,7 @@ def test_chunked_run_equals_one_chunk_and_holds_less(model, monkeypatch):
 
     small, peak_small = run(16)
     one, peak_one = run(10_000)
-    assert small.attrs["method"] == "ros2"
+    assert small.attrs["method"] == "lam3"
     for name in ("motion.heave", "motion.pitch", "load.force.z", "slam.keel_immersion"):
         a, b = small[name].values, one[name].values
         assert np.max(np.abs(a - b)) <= 1e-12 * (np.ptp(b) + 1e-300), name

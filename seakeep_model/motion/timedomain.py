@@ -2,7 +2,7 @@
 
 Integration: by default the model's own integrator, `model_integrator(model)` =
 model.info["integrator"] ("sdirk2" when absent), the scheme its FMU steps with; "sdirk2",
-"ros2" and "radau" can be chosen by `simulate(method=...)`.
+"ros2", "lam3" and "radau" can be chosen by `simulate(method=...)`.
 
 "sdirk2": the two-stage singly diagonally implicit Runge-Kutta method of
 Alexander (1977) with gamma = 1 - 1/sqrt(2):
@@ -31,8 +31,21 @@ order 2 for any W, L-stable for the exact Jacobian. W = ode_jac_x at the start o
 kept for `model_w_max_age(model)` steps (model.info["w_max_age"], default `ROS2_W_MAX_AGE` =
 20) and re-evaluated then and when the speed changes: the
 policy and the arithmetic of the FMU's fmu_src/sk_integrator.c (sk_ros2_step), so the two
-agree to rounding. "radau" runs scipy.integrate.solve_ivp(method="Radau") with the CasADi
-Jacobian, as a tight-tolerance reference.
+agree to rounding.
+
+"lam3": the Adams-Moulton method of order 3 made linearly implicit with ROS2's W
+(`lam3_steps`; derivation in fmu_src/sk_integrator.h), for models that are expensive and not
+stiff: ONE evaluation of f per step, at the accepted point,
+
+    (I - 5/12 h W) d = h (23 f_n - 16 f_{n-1} + 5 f_{n-2}) / 12 - 2 D_{n-1} + D_{n-2},
+    D_n = 2 D_{n-1} - D_{n-2} + d,   x_{n+1} = x_n + D_n      (D_k = x_{k+1} - x_k),
+
+order 3 for any W (Adams-Bashforth 3 for W = 0, AM3 itself for a linear model with the exact
+W). A step without a history of two steps (the first two, after a change of the model's
+external inputs or of ship.speed) is one ROS2 step, as in the FMU.
+
+"radau" runs scipy.integrate.solve_ivp(method="Radau") with the CasADi Jacobian, as a
+tight-tolerance reference.
 
 Inputs at each stage time: ship.speed from a constant or a piecewise-linear schedule; the
 travelled distance x_s = int U dt (exact for piecewise-linear U) for the wave phase; the
@@ -70,12 +83,12 @@ ROS2_GAMMA_VERWER = 1.0 + 1.0 / np.sqrt(2.0)
 # ROS2's W is re-evaluated after this many steps unless model.info["w_max_age"] says otherwise
 # (fmu_src/sk_integrator.c, w_max_age: 1 s at 0.05 s steps, a fraction of a wave period)
 ROS2_W_MAX_AGE = 20
-INTEGRATORS = ("sdirk2", "ros2")
+INTEGRATORS = ("sdirk2", "ros2", "lam3")
 
 
 def model_integrator(model) -> str:
-    """The model's own fixed-step integrator, model.info["integrator"]: "sdirk2" (default)
-    or "ros2" (the scheme its FMU steps with, fmu_src/sk_model.h)."""
+    """The model's own fixed-step integrator, model.info["integrator"]: "sdirk2" (default),
+    "ros2" or "lam3" (the scheme its FMU steps with, fmu_src/sk_model.h)."""
     name = (model.info or {}).get("integrator", "sdirk2")
     if name not in INTEGRATORS:
         raise SeakeepError(f"model.info['integrator'] = {name!r}: unknown integrator "
@@ -242,7 +255,7 @@ def simulate(
     params: parameter overrides by name. x0: initial state vector or {state name: value}.
     ramp_time: start-up ramp T of the excitation, s (`excitation_ramp`; 0 = none; the FMU's
     sea.ramp_time defaults to 20 s, pass the same value to compare).
-    method: "sdirk2" or "ros2" (fixed step dt, the FMU's schemes), "radau" (adaptive
+    method: "sdirk2", "ros2" or "lam3" (fixed step dt, the FMU's schemes), "radau" (adaptive
     reference) or None: the model's own, `model_integrator(model)`.
     Returns an xarray.Dataset over "time" with every output (units in attrs) and "state".
     """
@@ -267,10 +280,14 @@ def simulate(
     elif method == "ros2":
         states = _ros2(model, InputChunks(build, times), build.schedule.speed(times), p, x,
                        times)
+    elif method == "lam3":
+        states = _lam3(model, InputChunks(build, times), build.schedule.speed(times), p, x,
+                        times)
     elif method == "radau":
         states = _radau(model, build, p, x, times, rtol)
     else:
-        raise SeakeepError(f"simulate: unknown method '{method}' (sdirk2, ros2 or radau)")
+        raise SeakeepError(f"simulate: unknown method '{method}' (sdirk2, ros2, lam3 or "
+                           "radau)")
     y = np.empty((model.ny, len(times)))
     for lo in range(0, len(times), INPUT_CHUNK):   # the inputs a chunk at a time
         hi = min(lo + INPUT_CHUNK, len(times))
@@ -357,6 +374,57 @@ def ros2_steps(f, jac, x, times, w_max_age: int = ROS2_W_MAX_AGE,
     return out
 
 
+def lam3_steps(f, jac, x, times, w_max_age: int = ROS2_W_MAX_AGE,
+               refresh: Callable[[int], bool] | None = None,
+               restart: Callable[[int], bool] | None = None) -> np.ndarray:
+    """LAM3 over the grid `times` (constant step) from x (module docstring): f(step, t, x) and
+    jac(step, x) as `ros2_steps`; W re-evaluated at the first step, after `w_max_age` steps and
+    where refresh(step) is true (which also restarts the history); a step without a history
+    of two steps (the first two, and after restart(step) is true: the inputs changed) is one
+    ROS2 step. Returns the (len(times), nx) states. The FMU's arithmetic (sk_lam3_step), to
+    the rounding of the LUs."""
+    h = times[1] - times[0]
+    out = np.empty((len(times), len(x)))
+    out[0] = x
+    eye = np.eye(len(x))
+    w = lu_ros2 = lu_am3 = None
+    age = 0
+    hist: list[tuple[np.ndarray, np.ndarray]] = []    # (f_k, D_k), newest first, at most 2
+    for step in range(len(times) - 1):
+        moved = restart is not None and restart(step)
+        refreshed = refresh is not None and refresh(step)
+        if w is None or age >= w_max_age or refreshed:
+            w = np.asarray(jac(step, x))
+            lu_ros2 = lu_am3 = None
+            age = 0
+        if moved or refreshed:
+            hist = []
+        fn = np.asarray(f(step, times[step], x)).ravel()
+        if len(hist) < 2:          # one ROS2 step
+            if lu_ros2 is None:
+                lu_ros2 = scipy.linalg.lu_factor(eye - (ROS2_GAMMA * h) * w)
+            k1 = scipy.linalg.lu_solve(lu_ros2, fn)
+            f2 = np.asarray(f(step + 1, times[step + 1], x + h * k1)).ravel()
+            k2 = scipy.linalg.lu_solve(lu_ros2, f2 - 2.0 * k1)
+            x_new = x + 1.5 * h * k1 + 0.5 * h * k2
+            d_new = x_new - x
+        else:
+            if lu_am3 is None:
+                lu_am3 = scipy.linalg.lu_factor(eye - ((5.0 / 12.0) * h) * w)
+            (f1, d1), (f2, d2) = hist
+            d = scipy.linalg.lu_solve(lu_am3, h * (23.0 * fn - 16.0 * f1 + 5.0 * f2) / 12.0
+                                      - 2.0 * d1 + d2)
+            d_new = d + 2.0 * d1 - d2
+            x_new = x + d_new
+        if not np.all(np.isfinite(x_new)):
+            raise SeakeepError(f"simulate: LAM3 gave NaN or Inf at t = {times[step]:g} s")
+        hist = [(fn, d_new)] + hist[:1]
+        x = x_new
+        age += 1
+        out[step + 1] = x
+    return out
+
+
 # Time points whose inputs are held at once (InputChunks, the outputs): the whole run's
 # inputs of the 40-strip nonlinear model with a sea (1 134 inputs) are 2 GB for 3 h at
 # 0.05 s; 4096 points are 37 MB.
@@ -388,6 +456,28 @@ def _ros2(model, u, speed, p, x, times) -> np.ndarray:
                       lambda k, xx: model.ode_jac_x(xx, u[k], p), x, times,
                       w_max_age=model_w_max_age(model),
                       refresh=lambda k: k > 0 and speed[k] != speed[k - 1])
+
+
+def _lam3(model, u, speed, p, x, times) -> np.ndarray:
+    """LAM3 with the inputs u[k] at the grid times (as `_ros2`): W kept for the model's
+    `model_w_max_age` steps, refreshed (and the history restarted) when ship.speed changes,
+    the history restarted where any external input (causality "input", not the runtime's
+    internal ones) changes between grid times, as the FMU does when one is set to a new
+    value."""
+    external = np.array([v.causality == "input" for v in model.inputs], dtype=bool)
+    last = {"k": 0, "u": u[0][external]}
+
+    def changed(k: int) -> bool:      # called once per step, k increasing
+        now = u[k][external]
+        moved = k > last["k"] and bool(np.any(now != last["u"]))
+        last["k"], last["u"] = k, now
+        return moved
+
+    return lam3_steps(lambda k, _t, xx: model.ode(xx, u[k], p),
+                      lambda k, xx: model.ode_jac_x(xx, u[k], p), x, times,
+                      w_max_age=model_w_max_age(model),
+                      refresh=lambda k: k > 0 and speed[k] != speed[k - 1],
+                      restart=changed)
 
 
 def _radau(model, build, p, x, times, rtol) -> np.ndarray:

@@ -668,12 +668,13 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
                              speed=np.array([0.0]), rao=np.zeros((1, 1, 1, 6), dtype=complex))
     info = {
         "model": "nonlinear heave-pitch-roll (Chu 1963 strip method, GZ roll)",
-        # not stiff (no radiation states) and costly to evaluate: the linearly implicit
-        # ROS2 W-method, 2 evaluations a step (fmu_src/sk_integrator.h, timedomain.py),
-        # its W (the exact Jacobian, ~12 evaluations) kept 100 steps (5 s at 0.05 s):
-        # bench/ros2_w_age.py measured errors against Radau within ~25 % of the method's own
-        # O(h^2) error for ages 20-400 (heave and pitch within 8e-4 of the motion)
-        "integrator": "ros2",
+        # not stiff (no radiation states; |eigenvalues| of the Jacobian <= 3.6 1/s even with
+        # the keel 15 m out of the water) and costly to evaluate: LAM3, the linearly
+        # implicit Adams-Moulton 3, ONE evaluation a step (fmu_src/sk_integrator.h,
+        # timedomain.py; ROS2 when it has no history), its W (the exact Jacobian, ~12
+        # evaluations) kept 100 steps (5 s at 0.05 s): bench/nonlinear_integrators.py
+        # measured errors 6 x below ROS2's (order 3), ~1e-4 of the motion at 0.05 s
+        "integrator": "lam3",
         "w_max_age": 100,
         "database": hull.name,
         "source": getattr(hull, "source", ""),
