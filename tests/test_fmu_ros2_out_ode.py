@@ -340,7 +340,7 @@ def test_w_max_age_from_the_model_info(model):
     sk_model.w_max_age; anything but an integer >= 1 is a SeakeepError naming the key. The
     Python ROS2 takes it too: with w_max_age 400 its heave differs from that of 20 (a W of
     another state), by far less than the method's own error (5e-4 of the amplitude against
-    Radau at 0.05 s, bench/ros2_w_age.py): below 1e-4 of the amplitude."""
+    Radau at 0.05 s, bench/nonlinear_integrators.py): below 1e-4 of the amplitude."""
     info = {k: v for k, v in model.info.items() if k != "w_max_age"}
     plain = dataclasses.replace(model, info=info)
     assert model_w_max_age(plain) == ROS2_W_MAX_AGE == 20

@@ -94,6 +94,62 @@ def test_smith_factor_frozen_above_the_deck_cap(wigley):
     assert wa == pytest.approx(wb, rel=1e-6)
 
 
+@pytest.mark.parametrize("deck", ["dry", "under water"])
+def test_strip_rates_are_the_time_derivatives_of_its_quantities(wigley, deck):
+    """The strip's rates along the motion (hd = dh/dt, wdot = the rate of the orbital
+    velocity term, with the frozen deck-edge Smith factors' rate formed from the Switch's
+    d/dc rather than by differentiating through it) equal central differences in time of h
+    and of the relative velocity's wave part, moving Z, theta and the wave phase at their
+    rates: pitching (theta' = 0.05 rad/s at theta = 0.04 rad) in a 2 m regular head wave, with
+    the deck dry and under water. To 1e-6 relative (dt = 1e-4 s: O(dt^2) ~ 1e-8, rounding
+    ~1e-12 / dt)."""
+    hull, nl = wigley
+    f = nl.station
+    i = len(nl.tables.x) // 2
+    cap = float(nl.station_constants[i][2])
+    omega, amp, zd, thd = 0.6, 2.0, 0.3, 0.05
+    k = omega**2 / G
+    z0 = (cap + 1.0) if deck == "under water" else 0.2
+    kb = np.array([0.02, 0.04, 0.06, 0.08, 0.1])
+
+    def at(t):
+        th = 0.04 + thd * t
+        glob = dict.fromkeys(GLOB_NAMES, 0.0)
+        glob.update(Z=z0 + zd * t, Zd=zd, c=math.cos(th), s=math.sin(th), thd=thd,
+                    wph=0.3 + omega * t, amp=amp, om=omega, k=k, kc=-k, cosmu=-1.0,
+                    omega_e=omega, rad_on=1.0)
+        r = np.asarray(f(float(i), nl.station_constants[i],
+                         np.array([glob[n] for n in GLOB_NAMES]), 1.0, 0.1,
+                         np.zeros(f.size1_in(5)), kb)).ravel()
+        out = {n: r[j] for j, n in enumerate(OUT_NAMES)}
+        # w = Z' c - x theta' + U s - v_w: the wave part v_w from w
+        out["v_w"] = zd * glob["c"] - float(nl.tables.x[i]) * thd - out["w"]
+        return out
+
+    mid, lo, hi = at(0.0), at(-1e-4), at(1e-4)
+    assert (mid["h"] > cap) == (deck == "under water")
+    for rate, value in (("hd", "h"), ("wdot", "v_w")):
+        fd = (hi[value] - lo[value]) / 2e-4
+        assert mid[rate] == pytest.approx(fd, rel=1e-6, abs=1e-9), rate
+        assert abs(fd) > 1e-3
+
+
+def test_waterline_width_rate_is_the_slope_of_b(wigley):
+    """db_dh (the forefoot's flat-plate pressure term, computed inside the strip so that the
+    outputs need no derivative through the call) equals the central difference of b over h
+    at three immersions of the forefoot station: to 1e-6 relative (the difference's O(dh^2)
+    error on the cubic table, dh = 1e-4 m, and rounding ~1e-12 / dh)."""
+    hull, nl = wigley
+    i = int(np.argmax(nl.tables.x)) - 1      # near the bow
+    rates = []
+    for z in (-3.0, 0.0, 2.0):   # the Wigley is wall-sided at the design waterline only
+        lo, mid, hi = (_station_call(nl, i, z + d) for d in (-1e-4, 0.0, 1e-4))
+        slope = (hi["b"] - lo["b"]) / (hi["h"] - lo["h"])
+        assert mid["db_dh"] == pytest.approx(slope, rel=1e-6, abs=1e-9)
+        rates.append(abs(mid["db_dh"]))
+    assert max(rates) > 1e-2       # the width does change with immersion there
+
+
 def test_energy_form_option(wigley):
     """Built with energy_form the model has the parameter; at its start value 0 the ODE is
     the default model's (the same equations: to rounding, 1e-12 of the largest rate)."""

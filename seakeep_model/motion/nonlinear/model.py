@@ -153,8 +153,9 @@ Implementation: the per-station physics above (immersion, buoyancy, Froude-Krylo
 factor, apparent mass and damping) is one CasADi Function written once (station.py) and
 called for every station, with the sections of all stations in shared tables indexed by the
 station; this model sums the strips and adds the rigid body, roll and outputs. The model
-declares info["integrator"] = "ros2" (the FMU's and the Python simulator's linearly implicit
-ROS2 W-method, W kept info["w_max_age"] steps).
+declares info["integrator"] = "lam3" (the FMU's and the Python simulator's linearly implicit
+Adams-Moulton 3: one model evaluation a step, for this model that is not stiff; W kept
+info["w_max_age"] steps; ROS2 steps where it has no history: timedomain.py).
 """
 
 from __future__ import annotations
@@ -609,8 +610,8 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     hfd = cols["hd"][i_ff]
     wdot_ff = acc[0] * c - zd * thd * s - float(xs[i_ff]) * acc[1] + speed * c * thd \
         - cols["wdot"][i_ff]
-    db_dh = ca.jacobian(cols["b"][i_ff], zz) * c      # dh/dZ = 1/cos
-    pressure = rho * (wdot_ff * cols["b"][i_ff] / 2 + 0.5 * db_dh * hfd * cols["w"][i_ff])
+    pressure = rho * (wdot_ff * cols["b"][i_ff] / 2
+                      + 0.5 * cols["db_dh"][i_ff] * hfd * cols["w"][i_ff])
     pressure = ca.if_else(keel > 0, pressure, 0.0)
     hb = (zz + (zeta_at(x_bow * c) + sea_near(x_bow, x_bow * c)) - x_bow * s) / c
     out("slam.keel_immersion", "m", f"forefoot (x = {xs[i_ff]:.4g} m) keel depth below the "
@@ -671,11 +672,12 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
         # not stiff (no radiation states; |eigenvalues| of the Jacobian <= 3.6 1/s even with
         # the keel 15 m out of the water) and costly to evaluate: LAM3, the linearly
         # implicit Adams-Moulton 3, ONE evaluation a step (fmu_src/sk_integrator.h,
-        # timedomain.py; ROS2 when it has no history), its W (the exact Jacobian, ~12
-        # evaluations) kept 100 steps (5 s at 0.05 s): bench/nonlinear_integrators.py
-        # measured errors 6 x below ROS2's (order 3), ~1e-4 of the motion at 0.05 s
+        # timedomain.py; ROS2 when it has no history), its W (the exact Jacobian, ~8 out_ode
+        # evaluations) kept 400 steps (20 s at 0.05 s): bench/nonlinear_integrators.py
+        # measured errors 6 x below ROS2's (order 3 for any W), ~1e-4 of the motion at
+        # 0.05 s, the same within 10 % for W ages 20 to 1600 steps
         "integrator": "lam3",
-        "w_max_age": 100,
+        "w_max_age": 400,
         "database": hull.name,
         "source": getattr(hull, "source", ""),
         "points": {},

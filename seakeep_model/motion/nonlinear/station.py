@@ -27,9 +27,10 @@ Inputs (all scalars or column vectors):
 Outputs, OUT_NAMES in order: the station's generalized-force terms and the columns of
 model.py, plus the partial derivatives of the fluid kinetic energy (only when built with
 the energy form), the waterline inertia, the area and the first moment with respect to Z
-and theta, which the outer model needs for its energy-form and GM-potential gradients
-(computed here so that the ODE itself needs no derivative through the call; only the Newton
-Jacobian differentiates through it, with CasADi's forward derivative of this Function).
+and theta, which the outer model needs for its energy-form and GM-potential gradients, and
+db/dh for the forefoot's slamming pressure (computed here so that neither the ODE nor the
+outputs need a derivative through the call: a forward derivative of this Function costs
+about a strip evaluation; only the Newton Jacobian differentiates through it).
 
 Against the unrolled form (before this module), these changed, all exact in the
 quantities: the Smith factor below the cap uses the same moment series as the Froude-Krylov
@@ -54,8 +55,9 @@ from seakeep_model.motion.nonlinear.station_waves import BASIS_QUANTITIES, QUANT
 GLOB_NAMES = ("Z", "Zd", "c", "s", "thd", "wph", "U", "amp", "om", "k", "kc", "cosmu",
               "omega_e", "rad_on")
 GLOB_SIZE = len(GLOB_NAMES)
-OUT_NAMES = ("qz", "qt", "mp", "t_fluid", "i_t", "A", "S", "h", "b", "fB", "fFK", "fm", "w",
-             "hd", "wdot", "dT_dz", "dT_dth", "dI_dz", "dI_dth", "dA_dz", "dA_dth", "dS_dz",
+OUT_NAMES = ("qz", "qt", "mp", "t_fluid", "i_t", "A", "S", "h", "b", "db_dh", "fB", "fFK",
+             "fm", "w", "hd", "wdot", "dT_dz", "dT_dth", "dI_dz", "dI_dth", "dA_dz", "dA_dth",
+             "dS_dz",
              "dS_dth")
 
 
@@ -87,18 +89,23 @@ def _smith(kc_, width, h, big_g, b_floor: float):
 
 def _frozen_smith(n_k: int, n_higher: int, zs: float, b_floor: float) -> ca.Function:
     """(flag, cos(theta), wave numbers (n_k), section at the cap [Q, A, b, h_cap, M_n/n!])
-    -> the n_k Smith factors of the section at the cap, or zeros when flag = 0: a CasADi
-    Switch in an MX Function, so that the generated code evaluates only the case taken
-    (an SX conditional evaluates both; the frozen factors cost a quarter of the strip)."""
+    -> the n_k Smith factors of the section at the cap and their derivatives with respect to
+    cos(theta) (2 n_k), or zeros when flag = 0: a CasADi Switch in an MX Function, so that the
+    generated code evaluates only the case taken (an SX conditional evaluates both; the
+    frozen factors cost a quarter of the strip). The derivatives let the strip form its time
+    derivatives without differentiating through the Switch (a forward-derivative call of it,
+    ~290 instructions a strip even when the deck is dry)."""
     c, kv = ca.SX.sym("c"), ca.SX.sym("k", n_k)
     cap_v = ca.SX.sym("cap", 4 + n_higher)
     q_cap, a_cap, b_cap, cap = (cap_v[j] for j in range(4))
     higher = [cap_v[4 + j] for j in range(n_higher)]
     first_cap = q_cap - cap * a_cap
-    vals = [_smith(kv[m] * c, b_cap, cap, series(a_cap, first_cap, higher, -kv[m] * c * zs, zs),
-                   b_floor) for m in range(n_k)]
-    f_on = ca.Function("nl_smith_cap_on", [c, kv, cap_v], [ca.vertcat(*vals)])
-    f_off = ca.Function("nl_smith_cap_off", [c, kv, cap_v], [ca.SX.zeros(n_k)])
+    vals = ca.vertcat(*[_smith(kv[m] * c, b_cap, cap,
+                               series(a_cap, first_cap, higher, -kv[m] * c * zs, zs), b_floor)
+                        for m in range(n_k)])
+    f_on = ca.Function("nl_smith_cap_on", [c, kv, cap_v],
+                       [ca.vertcat(vals, ca.jacobian(vals, c))])
+    f_off = ca.Function("nl_smith_cap_off", [c, kv, cap_v], [ca.SX.zeros(2 * n_k)])
     switch = ca.Function.conditional("nl_smith_cap_switch", [f_off], f_on)
     flag, cm, km, capm = (ca.MX.sym("flag"), ca.MX.sym("c"), ca.MX.sym("k", n_k),
                           ca.MX.sym("cap", 4 + n_higher))
@@ -161,9 +168,13 @@ def station_function(f_section: ca.Function, f_am: ca.Function, *, n_higher: int
     # the Smith factors frozen at the deck edge, one per wave number, computed only while
     # the deck is under water (a Switch: its other case is zeros)
     kappas = [k] + [kb[mb] for mb in range(n_basis)]
-    frozen_all = _frozen_smith(len(kappas), n_higher, zs, b_floor).call(
+    n_k = len(kappas)
+    frozen_call = _frozen_smith(n_k, n_higher, zs, b_floor).call(
         [ca.if_else(capped, 1.0, 0.0), c, ca.vertcat(*kappas),
          ca.vertcat(q_cap, a_cap, b_cap, cap, *geo_cap)], False, True)[0]
+    # the strip is built on a placeholder of the frozen factors (independent of the
+    # positions), their rates added by hand from the Switch's d/dc, then substituted
+    frozen_all = ca.SX.sym("frozen", n_k)
 
     def wave_k(kk, frozen):
         """(decay e^{-k r0}, G, Smith factor) of the section for wave number kk (frozen: its
@@ -197,7 +208,9 @@ def station_function(f_section: ca.Function, f_am: ca.Function, *, n_higher: int
     bprime = mp_inf * bet * rad_on
     w_rel = zd * c - xi * thd + speed * s - v_w
     mdot = ca.jtimes(mprime, pos_v, posd_v)
-    vdot = ca.jtimes(v_w, pos_v, posd_v)
+    # d/dt of the frozen factors: d/dc times dc/dt = -sin(theta) theta'
+    frozen_rate = frozen_call[n_k:] * (-s * thd)
+    vdot = ca.jtimes(v_w, pos_v, posd_v) + ca.jtimes(v_w, frozen_all, frozen_rate)
     hdot = ca.jtimes(h, pos_v, posd_v)
     f_m = -(mprime * (-zd * thd * s + speed * c * thd - vdot) + w_rel * mdot) - bprime * w_rel
     qz = f_b + f_fk + c * f_m
@@ -208,12 +221,17 @@ def station_function(f_section: ca.Function, f_am: ca.Function, *, n_higher: int
     quantities = ca.vertcat(t_fluid, i_t, area, first) if energy_form else \
         ca.vertcat(i_t, area, first)
     jac = ca.jacobian(quantities, ca.vertcat(zz, c, s))
-    d_th = jac[:, 1] * (-s) + jac[:, 2] * c
+    jac_c = jac[:, 1] + ca.mtimes(ca.jacobian(quantities, frozen_all), frozen_call[n_k:])
+    d_th = jac_c * (-s) + jac[:, 2] * c
     partials = [v for j in range(quantities.numel()) for v in (jac[j, 0], d_th[j])]
     if not energy_form:
         partials = [ca.SX(0.0), ca.SX(0.0)] + partials
-    outs = [qz, qt, mprime, t_fluid, i_t, area, first, h, width, f_b, f_fk, f_m, w_rel, hdot,
-            vdot, *partials]
+    # d b / d h, the waterline width's rate with immersion (the forefoot's flat-plate
+    # pressure): b depends on Z through h only (chain rule, exact)
+    db_dh = ca.jtimes(width, zz, 1.0) / ca.jtimes(h, zz, 1.0)
+    outs = ca.substitute([qz, qt, mprime, t_fluid, i_t, area, first, h, width, db_dh, f_b,
+                          f_fk, f_m, w_rel, hdot, vdot, *partials], [frozen_all],
+                         [frozen_call[:n_k]])
     return ca.Function("nl_station", [i, cst, glob, kap, bet, sea_v, kb], [ca.vertcat(*outs)],
                        ["i", "cst", "glob", "kap", "bet", "sea", "kb"], ["r"], {"cse": True})
 
