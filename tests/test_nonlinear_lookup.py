@@ -107,7 +107,8 @@ def test_jacobian_exact_and_free_of_interpolant_derivatives():
     """The SX Jacobian of a model-like expression using the lookup equals central differences
     (relative 1e-7: step 1e-5 in h, O(h^2) truncation ~1e-10, round-off ~1e-11/1e-5), and the
     generated C of the Jacobian and of the second derivative contains no derivative call of
-    the interpolant (the table is a constant for differentiation: no jac_/fwd/adj function)."""
+    the coefficient fetch (the table is a constant for differentiation: no jac_/fwd/adj
+    function)."""
     grid = _grids()["uniform"]
     f = cubic_spline("t", grid, _table(grid))
     x = ca.SX.sym("x", 2)
@@ -131,7 +132,7 @@ def test_jacobian_exact_and_free_of_interpolant_derivatives():
     gen.add(jac)
     gen.add(hess)
     code = gen.dump()
-    assert "casadi_interpn" in code                      # the coefficient table is there
+    assert "t_cells" in code                             # the coefficient fetch is there
     assert not re.search(r"jac_|fwd\d|adj\d|interpn_grad", code)
     assert not np.any(np.isnan(np.array(hess(np.array([0.3, 0.2])))))
 

@@ -7,27 +7,50 @@ interpolating spline as casadi's "bspline" and scipy's CubicSpline) split in two
 
 * the cell index k = floor(u(x)) of the clamped argument x, u the fractional grid index
   (arithmetic on a uniform grid, a piecewise-linear "linear" interpolant otherwise), and the
-  row of per-cell polynomial coefficients looked up AT THE INTEGER k in one vector-valued
-  "linear" interpolant over the grid 0, 1, ... (a call node in SX: casadi_interpn, one
-  direct index computation and a multiply-add per output; at an integer query it returns
-  the row exactly);
+  row of per-cell polynomial coefficients fetched AT THE INTEGER k from a constant table
+  (`_row_fetch`, a call node in the SX graph);
 * the polynomial in the local coordinate t = u - k (uniform) or (x - x_k) / (x_{k+1} - x_k),
   an ordinary SX expression, so CasADi differentiates it exactly and cheaply.
 
-floor has zero derivative, so the coefficients are constants for differentiation. To keep
-CasADi from emitting derivative calls of the interpolant (which it does for any call node,
-even with a zero seed), the coefficient interpolant is declared non-differentiable
-(is_diff_in False, CasADi then gives NaN derivatives) and each coefficient is passed through
-floor once more: floor(m) * 2^e, with the coefficient stored as the integer m = c / 2^e
-(exact: 2^e is a fixed power of two per output column so that |m| < 2^52; the stored value
-is c rounded to 2^-52 of the column's largest magnitude). floor's derivative is the constant
-0, which CasADi's SX simplification multiplies into the NaN to give a structural zero: no
-derivative call is generated at all, and floor(m) = m exactly.
+The fetch: the table's rows are cut into blocks of 2^p rows (at most _BLOCK_VALUES values);
+each block is an MX Function k -> column k - start of the block's transposed rows, CasADi's
+parametric slice of a constant (GetNonzerosSliceParam: in the generated C a pointer offset and
+a copy of the row), and a CasADi Switch on the block number, wrapped in an MX Function (an SX
+graph would inline a bare Switch), picks the block (a C jump table). Blocks, not one slice of
+the whole table, because CasADi's own (Python) evaluation copies an MX constant into its work
+vector at every call: one slice of the 40-station section table (2 MB) made the Python
+evaluation of the 40-strip ODE 20x slower (6.6 ms against 0.30 ms); blocks of 2048 values
+cost ~20 % there (0.36 ms: the nested calls and the block's copy; 512 or 1024 values ~15 %,
+but CasADi's C comments print a constant of fewer than 1000 values in full: 1024-value blocks
+made skm_casadi.c 10.9 MB against 7.4 MB, 6.0 MB with the interpolant).
 
-Cost in the generated C (-O2, callgrind): ~1 250 instructions for a 56-coefficient row (a
-section's Q and 13 moments), nearly all in casadi_interpn's generic per-output loop (~20 per
-output) and the 56 floor calls; the polynomial itself is ~6 flops per output. The nonlinear
-wigley ODE (21 stations, 69 lookups) went from ~613k to ~138k instructions per evaluation.
+The coefficients are constants for differentiation. CasADi differentiates a call node of
+a non-differentiable function (is_diff_in False) to NaN (even with a zero seed; a
+differentiable one would get a derivative call), so each fetched value passes through floor:
+its derivative is the constant 0, which CasADi's SX simplification multiplies into the NaN to
+give a structural zero: no derivative call is generated at all. Each coefficient c is stored
+exactly as an integer m with a power-of-two scale per output column (c = m 2^e, |m| <= 2^52;
+the stored value is c rounded to 2^-52 of the column's largest magnitude), and the table holds
+m + sign(m) 2^52 (magnitude in [2^52, 2^53], integers exactly representable): floor of it is
+the value itself and takes the C floor's fast path (|x| >= 2^52; ~4 instructions against ~15
+below 2^52, gcc's inline SSE2 floor), and m = floor(s) - copysign(2^52, floor(s)) is exact
+(same-binade difference). The coefficients are bit for bit those of the interpolant version
+(m = +-0 both give +0, as the interpolant's 0 + 1 m did).
+
+Cost in the generated C (-O2, callgrind, the 40-strip nonlinear FMU's C driver, 60 s at
+0.05 s, 50 wave components; each strip evaluation fetches a 56-value section row and a
+4-value added-mass row). The previous fetch, a vector-valued "linear" interpolant read at the
+integer k (casadi_interpn: ~20 instructions per value), cost ~1 600 instructions a strip
+evaluation in casadi_interpn alone, and the floors of values below 2^52 ~15 each. With ROS2
+(80 strip evaluations a step, 96 000 in the run): 1 012 M instructions in all before, 854 M
+with one slice of the whole table (not kept: the Python cost above), 886 M with the blocks
+(their Switch and the wrapper's second copy of the row cost ~330 a strip evaluation more
+than one slice). With LAM3 (49 441 strip evaluations in the run): 477 M before, 401 M now,
+1 547 fewer a strip evaluation. The trajectories are the same bit for bit (the driver's
+trace hash). What the fetch costs now: ~600 instructions a section row (two copies of the 56
+values, ~7 each, the Switch and three calls) and the decode ~6 a value. The wigley ODE (21
+stations, 69 lookups) went from ~613k to ~138k instructions per evaluation with the
+interpolant fetch already.
 
 The argument is clamped to the grid: beyond it the outputs are held at the end values (zero
 derivative), which callers extend (e.g. the linear continuation of the volume function).
@@ -44,6 +67,7 @@ Values at the knots and the polynomial's continuity across them are exact to rou
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import casadi as ca
 import numpy as np
@@ -52,7 +76,9 @@ import scipy.interpolate
 from seakeep_model.errors import SeakeepError
 
 _UNIFORM_RTOL = 1e-9      # grid spacings equal to this (relative) count as a uniform grid
-_INT_BITS = 52            # stored integers |m| < 2^52: exact in a double, and so is floor(m)
+_INT_BITS = 52            # integers |m| <= 2^52: exact in a double, and so is floor(m)
+_BLOCK_VALUES = 2048      # at most this many stored values per block (_row_fetch)
+_OFFSET = 2.0**52         # stored m + sign(m) 2^52: |.| in [2^52, 2^53], exact (spacing 1)
 
 
 def _encode(columns: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -61,6 +87,45 @@ def _encode(columns: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     exps = np.array([math.frexp(float(p))[1] - _INT_BITS if p > 0 else 0 for p in peak])
     scale = np.ldexp(1.0, exps)
     return np.rint(columns / scale), scale
+
+
+def _row_fetch(name: str, stored: np.ndarray) -> Callable[[ca.SX], ca.SX]:
+    """k -> row k of the constant table `stored` (R, n) as call nodes in an SX graph, k
+    integer-valued in 0..R-1 (not checked: the callers clamp it).
+
+    The table is cut into blocks of B = 2^p rows (B n <= _BLOCK_VALUES); block b is an MX
+    Function (k) -> column k - bB of its transposed rows, CasADi's parametric slice of a
+    constant (GetNonzerosSliceParam: in C a pointer offset and a copy of the n values), and a
+    Switch on b = floor(k / B) picks the block (in C a jump table). Blocks, because CasADi's
+    own evaluation copies an MX constant into its work vector at every call."""
+    n_rows, n_cols = stored.shape
+    rows_per_block = 2 ** max(0, int(math.floor(math.log2(_BLOCK_VALUES / n_cols))))
+    n_blocks = -(-n_rows // rows_per_block)
+    blocks = []
+    for b in range(n_blocks):
+        part = stored[b * rows_per_block:(b + 1) * rows_per_block]
+        k = ca.MX.sym("k")
+        table = ca.MX(ca.DM(np.ascontiguousarray(part.T)))
+        local = k - float(b * rows_per_block) if b else k
+        blocks.append(ca.Function(f"{name}_{b}", [k], [table[:, local]], ["k"], ["row"],
+                                  {"is_diff_in": [False]}))
+    if n_blocks == 1:
+        table = blocks[0]
+    else:
+        switch = ca.Function.conditional(f"{name}_switch", blocks[:-1], blocks[-1])
+        k = ca.MX.sym("k")
+        table = ca.Function(name, [k], [switch(ca.floor(k * (1.0 / rows_per_block)), k)],
+                            ["k"], ["row"], {"is_diff_in": [False]})
+    return lambda k: table.call([k], False, True)[0]
+
+
+def _decode(stored: ca.SX) -> ca.SX:
+    """The integer m from the stored m + sign(m) 2^52, with a structurally zero derivative
+    (floor; copysign's derivative in its second argument is 0). Exact: floor of a double of
+    magnitude >= 2^52 is the double itself (and the fast path of the C floor), and the
+    difference of two doubles in [2^52, 2^53] is exact."""
+    whole = ca.floor(stored)
+    return whole - ca.copysign(_OFFSET, whole)
 
 
 def _grid(grid, name: str) -> np.ndarray:
@@ -105,11 +170,7 @@ def _lookup(name: str, g: np.ndarray, c: np.ndarray, station_input: bool) -> ca.
                  np.broadcast_to((1.0 / width)[None, :, None], (n_st, n_cells, 1))]
     rows = np.concatenate(cols, axis=2).reshape(n_st * n_cells, -1)
     ints, scale = _encode(rows)
-    cell_grid = np.arange(rows.shape[0], dtype=float)
-    if rows.shape[0] == 1:                                    # interpolant needs 2 points
-        cell_grid, ints = np.array([0.0, 1.0]), np.vstack([ints, ints])
-    table = ca.interpolant(f"{name}_cells", "linear", [cell_grid], ints.ravel().tolist(),
-                           {"lookup_mode": ["exact"], "is_diff_in": [False]})
+    fetch = _row_fetch(f"{name}_cells", ints + np.copysign(_OFFSET, ints))
     x = ca.SX.sym("x")
     xc = ca.fmin(ca.fmax(x, float(g[0])), float(g[-1]))
     if uniform:
@@ -121,10 +182,11 @@ def _lookup(name: str, g: np.ndarray, c: np.ndarray, station_input: bool) -> ca.
     k = ca.fmin(ca.fmax(ca.floor(u), 0.0), float(n_cells - 1))
     station = ca.SX.sym("i")
     if station_input:
-        row = table(ca.fmin(ca.fmax(ca.floor(station), 0.0), float(n_st - 1)) * n_cells + k)
+        row = fetch(ca.fmin(ca.fmax(ca.floor(station), 0.0), float(n_st - 1))
+                     * n_cells + k)
     else:
-        row = table(k)
-    coef = [ca.floor(row[i]) * float(scale[i]) for i in range(rows.shape[1])]
+        row = fetch(k)
+    coef = [_decode(row[i]) * float(scale[i]) for i in range(rows.shape[1])]
     if uniform:
         t = u - k
     else:
