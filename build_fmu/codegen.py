@@ -205,18 +205,28 @@ def has_out_ode(model) -> bool:
     return model_integrator(model) in ("ros2", "lam3")
 
 
-def out_ode_function(model):
+def has_out_ode_zero(model) -> bool:
+    """Whether the FMU of `model` gets skm_out_ode_zero: an out_ode model with a
+    `ZeroInputVariant` (the nonlinear model with the sea's bases)."""
+    return has_out_ode(model) and getattr(model, "zero_input_variant", None) is not None
+
+
+def out_ode_function(model, variant: bool = False):
     """skm_out_ode(x, u, p) -> (y, xdot): the outputs and the derivatives in one function, with
     common-subexpression elimination across both (SX), so it costs about what out alone does
     when the outputs hold the accelerations (the nonlinear model: 1747 operations against 1740
     for out and 1444 for ode at 11 stations). The same operations as out and ode, so the same
     values bit for bit. The FMU evaluates it for the outputs at a communication point and for
-    the next ROS2 step's first stage at that point (fmu_src/sk_instance.c, rhs_first_cb)."""
+    the next ROS2 step's first stage at that point (fmu_src/sk_instance.c, rhs_first_cb).
+    variant: skm_out_ode_zero, the same of model.zero_input_variant (its ode and out, for its
+    input = 0: the runtime evaluates it instead while that input is 0)."""
     f, g = model.out, model.ode
+    if variant:
+        f, g = model.zero_input_variant.out, model.zero_input_variant.ode
     sym = ca.SX if f.is_a("SXFunction") and g.is_a("SXFunction") else ca.MX
     x, u, p = (sym.sym(n, f.size1_in(i)) for i, n in enumerate("xup"))
     opts = {"cse": True} if sym is ca.SX else {}
-    w = ca.Function(PREFIX + "out_ode", [x, u, p],
+    w = ca.Function(PREFIX + ("out_ode_zero" if variant else "out_ode"), [x, u, p],
                     [ca.densify(f(x, u, p)), ca.densify(g(x, u, p))],
                     ["x", "u", "p"], ["y", "xdot"], opts)
     if sym is ca.MX:
@@ -252,6 +262,8 @@ def generate_casadi(model, directory: Path) -> None:
         gen.add(w)
     if has_out_ode(model):
         gen.add(out_ode_function(model))
+    if has_out_ode_zero(model):
+        gen.add(out_ode_function(model, variant=True))
     cwd = Path.cwd()
     try:
         import os
@@ -309,6 +321,9 @@ def generate_model_data(model, table: VariableTable, model_name: str, token: str
     if has_out_ode(model):
         lines.append(f"static const long long *out_ode_sp(long long i) "
                      f"{{ return {PREFIX}out_ode_sparsity_out(i); }}")
+    if has_out_ode_zero(model):
+        lines.append(f"static const long long *out_ode_zero_sp(long long i) "
+                     f"{{ return {PREFIX}out_ode_zero_sparsity_out(i); }}")
     lines.extend(_event_arrays(model, table))
     if table.stations:
         lines.append(_array("STATION_X", station_layout(model, table)[0]))
@@ -317,6 +332,10 @@ def generate_model_data(model, table: VariableTable, model_name: str, token: str
     roles = ", ".join(str(table.roles.get(r, -1)) for r in ROLES)
     out_ode = (f"{{{PREFIX}out_ode, {PREFIX}out_ode_work, out_ode_sp}}" if has_out_ode(model)
                else "{0, 0, 0}")
+    zero = model.zero_input_variant if has_out_ode_zero(model) else None
+    out_ode_zero = (f"{{{PREFIX}out_ode_zero, {PREFIX}out_ode_zero_work, out_ode_zero_sp}}"
+                    if zero else "{0, 0, 0}")
+    zero_input = table.by_name(zero.input).offset if zero else -1
     excs = ", ".join(str(o) for o in table.excitation_offsets)
     lines.append(f"""
 const sk_model SK_MODEL = {{
@@ -336,7 +355,9 @@ const sk_model SK_MODEL = {{
 {_station_initializers(model, table)},
     .integrator = {_INTEGRATOR_C[model_integrator(model)]},
     .out_ode = {out_ode},
-    .w_max_age = {model_w_max_age(model)}
+    .w_max_age = {model_w_max_age(model)},
+    .out_ode_zero = {out_ode_zero},
+    .zero_input = {zero_input}
 }};
 """)
     if provides_derivatives(model):

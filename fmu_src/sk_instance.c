@@ -149,7 +149,7 @@ sk_instance *sk_new(const sk_model *m, const char *name, int is_cs, sk_log_fn lo
 {
     sk_instance *s = calloc(1, sizeof *s);
     long long na = 0, nr = 0, ni = 0, nw = 0, a, r, i, w;
-    const sk_function *fns[6];
+    const sk_function *fns[7];
     int k;
     size_t nx = (size_t)(m->nx > 0 ? m->nx : 1);
     if (!s) return NULL;
@@ -167,7 +167,8 @@ sk_instance *sk_new(const sk_model *m, const char *name, int is_cs, sk_log_fn lo
     fns[0] = &m->ode; fns[1] = &m->jac_x; fns[2] = &m->out;
     fns[3] = &m->events; fns[4] = &m->events_gated;    /* event counters: {0} when none */
     fns[5] = &m->out_ode;                              /* ROS2 models: {0} when none */
-    for (k = 0; k < 6; k++) {
+    fns[6] = &m->out_ode_zero;                         /* {0} when none */
+    for (k = 0; k < 7; k++) {
         if (!fns[k]->work) continue;
         a = r = i = w = 0;
         fns[k]->work(&a, &r, &i, &w);
@@ -278,17 +279,21 @@ static int call(sk_instance *s, const sk_function *f, const double *x, double *o
     return f->eval(s->arg, s->res, s->iw, s->w, 0);
 }
 
-/* out_ode (sk_model.h) at x and the present u, p: the outputs into y, xdot into dx */
+/* out_ode (sk_model.h) at x and the present u, p: the outputs into y, xdot into dx; its
+ * variant out_ode_zero while the input zero_input is 0 (the same values, less work) */
 static int call_out_ode(sk_instance *s, const double *x, double *y, double *dx)
 {
     const sk_model *m = s->m;
+    const sk_function *f = m->out_ode_zero.eval && s->v[m->zero_input] == 0.0
+                           ? &m->out_ode_zero : &m->out_ode;
     s->n_out_ode++;
+    if (f != &m->out_ode) s->n_out_ode_zero++;
     s->arg[0] = x;
     s->arg[1] = s->v + OFF_U(m);
     s->arg[2] = s->v + OFF_P(m);
     s->res[0] = y;
     s->res[1] = dx;
-    return m->out_ode.eval(s->arg, s->res, s->iw, s->w, 0);
+    return f->eval(s->arg, s->res, s->iw, s->w, 0);
 }
 
 static int all_finite(const double *a, int n)
@@ -748,9 +753,10 @@ void sk_log_statistics(sk_instance *s)
     const sk_sdirk *q = &s->sdirk;
     sk_log(s, SK_OK, "logAll", "integrator %s: %ld steps, %ld right-hand sides, %ld Jacobians, "
            "%ld factorisations, %ld wave fills, %ld ROS2 starts of LAM3; model evaluations: "
-           "%ld out_ode, %ld ode, %ld out, %ld first stages from the out_ode cache",
+           "%ld out_ode (%ld of them its variant for a zero input), %ld ode, %ld out, %ld "
+           "first stages from the out_ode cache",
            integrator_name(s->m), q->n_steps, q->n_rhs, q->n_jac, q->n_lu, s->n_fill,
-           q->n_start, s->n_out_ode, s->n_ode, s->n_out, s->n_cached_stage);
+           q->n_start, s->n_out_ode, s->n_out_ode_zero, s->n_ode, s->n_out, s->n_cached_stage);
 }
 
 /* ---- state save / restore ------------------------------------------------------------- */

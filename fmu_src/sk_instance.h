@@ -49,7 +49,7 @@ typedef struct sk_instance {
     long n_fill;             /* statistics: fills computed (not kept from the same time) */
     /* statistics: model evaluations by the runtime and the integrator callbacks (ode, out,
      * out_ode: sk_model.h), and ROS2 first stages that took xdot from the out_ode cache */
-    long n_ode, n_out, n_out_ode, n_cached_stage;
+    long n_ode, n_out, n_out_ode, n_out_ode_zero, n_cached_stage;
     sk_sea sea;
 
     /* CasADi work memory (sized for the largest of ode, jac_x, out) */

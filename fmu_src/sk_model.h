@@ -109,6 +109,12 @@ typedef struct {
      * w_max_age: steps ROS2 keeps its W (model.info["w_max_age"], default 20; 0: that default). */
     sk_function out_ode;
     int w_max_age;
+    /* out_ode specialised to the input at value offset zero_input being 0 (codegen.py,
+     * SymbolicModel.zero_input_variant: the nonlinear model without its regular-wave terms,
+     * the same values), evaluated instead of out_ode while that input is 0; {0, 0, 0} and -1:
+     * none. */
+    sk_function out_ode_zero;
+    int zero_input;
 } sk_model;
 
 enum { SK_INT_SDIRK2 = 0, SK_INT_ROS2 = 1, SK_INT_LAM3 = 2 };

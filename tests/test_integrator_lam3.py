@@ -172,9 +172,11 @@ def nonlinear(tmp_path_factory):
     return model, str(path)
 
 
-def _run_fmu(path: str, change_at: float | None = None) -> tuple[dict, dict]:
-    """doStep over T_SIM at DT; wave.amplitude set before every step (to 1.0, or to 1.1 from
-    change_at on). Returns the heave/pitch arrays and the statistics logged at terminate."""
+def _run_fmu(path: str, change_at: float | None = None, amp: float = 1.0,
+             sea: dict | None = None) -> tuple[dict, dict]:
+    """doStep over T_SIM at DT; wave.amplitude set before every step (to amp, or to 1.1 from
+    change_at on); sea: sea.* parameters. Returns the heave/pitch arrays and the statistics
+    logged at terminate."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import (
         FMU2Slave,
@@ -192,8 +194,13 @@ def _run_fmu(path: str, change_at: float | None = None) -> tuple[dict, dict]:
     fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(path),
                     modelIdentifier=md.coSimulation.modelIdentifier, instanceName="lam3")
     fmu.instantiate(callbacks=callbacks, loggingOn=True)
-    names = [*WAVE, "ship.speed", "solver.max_step"]
-    fmu.setReal([vr[n] for n in names], [*WAVE.values(), SPEED, DT])
+    start = {**WAVE, "wave.amplitude": amp, "ship.speed": SPEED, "solver.max_step": DT}
+    fmu.setReal([vr[n] for n in start], list(start.values()))
+    for name, value in (sea or {}).items():
+        if name in ("sea.components", "sea.seed", "sea.spectrum"):
+            fmu.setInteger([vr[name]], [int(value)])
+        else:
+            fmu.setReal([vr[name]], [float(value)])
     fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
@@ -205,8 +212,8 @@ def _run_fmu(path: str, change_at: float | None = None) -> tuple[dict, dict]:
             out[key].append(val)
         if k == n:
             break
-        amp = 1.1 if change_at is not None and k * DT >= change_at - 1e-9 else 1.0
-        fmu.setReal([vr["wave.amplitude"]], [amp])
+        now = 1.1 if change_at is not None and k * DT >= change_at - 1e-9 else amp
+        fmu.setReal([vr["wave.amplitude"]], [now])
         fmu.doStep(currentCommunicationPoint=k * DT, communicationStepSize=DT)
     _MESSAGES.clear()
     fmu.terminate()
@@ -216,7 +223,7 @@ def _run_fmu(path: str, change_at: float | None = None) -> tuple[dict, dict]:
     assert len(stats) == 1, _MESSAGES[-5:]
     counts = {k: int(v) for v, k in re.findall(
         r"(\d+) (steps|right-hand sides|Jacobians|factorisations|wave fills|ROS2 starts|"
-        r"out_ode|ode|out)\b", stats[0])}
+        r"out_ode|ode|out|of them)\b", stats[0])}
     counts["name"] = stats[0].split()[1].rstrip(":")
     return {k: np.array(v) for k, v in out.items()}, counts
 
@@ -257,3 +264,31 @@ def test_nonlinear_fmu_one_evaluation_a_step_equals_python(nonlinear):
     e_lam3, e_ros2 = np.max(np.abs(heave - ref)), np.max(np.abs(ros2 - ref))
     assert e_lam3 < 0.5 * e_ros2, (e_lam3 / amp, e_ros2 / amp)
     assert e_lam3 < 3e-4 * amp
+
+
+SEA = {"sea.spectrum": 1, "sea.Hs": 4.0, "sea.Tp": 10.0, "sea.direction": 150.0,
+       "sea.components": 50, "sea.seed": 1, "sea.ramp_time": 10.0}
+
+
+def test_nonlinear_fmu_in_a_sea_takes_the_zero_amplitude_variant(nonlinear):
+    """In the irregular sea (JONSWAP Hs 4 m, Tp 10 s, 150 deg, 50 components) with
+    wave.amplitude = 0, every out_ode evaluation is the variant without the regular wave's
+    terms (SymbolicModel.zero_input_variant, skm_out_ode_zero: the same values), and the FMU
+    equals the Python simulator (the full model) to 1e-12 m over 40 s (the C and numpy
+    station seas and the LUs differ by rounding); with wave.amplitude 1 m it takes none."""
+    from seakeep_model.waves import synthesize_components
+
+    model, path = nonlinear
+    assert model.zero_input_variant is not None
+    assert model.zero_input_variant.input == "wave.amplitude"
+    r, st = _run_fmu(path, amp=0.0, sea=SEA)
+    assert st["of them"] == st["out_ode"] > round(T_SIM / DT)
+    waves = synthesize_components(hs=4.0, tp=10.0, direction_deg=150.0, n=50, seed=1)
+    ds = simulate(model, T_SIM, DT, waves=waves, speed=SPEED, ramp_time=10.0)
+    heave = ds["motion.heave"].values
+    assert np.std(heave[200:]) > 0.05        # the sea moves the ship
+    np.testing.assert_allclose(r["motion.heave"], heave, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(r["motion.pitch"], ds["motion.pitch"].values, rtol=0,
+                               atol=1e-13)
+    _, st1 = _run_fmu(path, amp=1.0, sea=SEA)
+    assert st1["of them"] == 0

@@ -202,3 +202,40 @@ def test_build_counts_the_strips_in_the_derivative_limit(wigley):
     assert nl.model.ode.n_instructions() < n_st * nl.station.n_instructions()
     assert codegen.instruction_cost(nl.model.ode) > n_st * nl.station.n_instructions()
     assert not codegen.provides_derivatives(nl.model)
+
+
+def test_zero_amplitude_variant_is_the_model_at_zero_amplitude():
+    """SymbolicModel.zero_input_variant (the model built without the regular wave's terms,
+    which the FMU evaluates while wave.amplitude = 0) gives the full model's derivatives and
+    outputs bit for bit at wave.amplitude = 0 in an irregular sea, at random states (some
+    with the deck under water): the left-out terms are exact zeros there. Its strip has fewer
+    operations, the strips' included (measured 19 237 against 21 561 for the ODE at 11
+    stations: the regular wave's decay, series, Smith factor and orbital velocity)."""
+    from nonlinear_helpers import shallow_wigley
+
+    from seakeep_model.hull import loads_hull
+    from seakeep_model.motion.timedomain import InputBuilder
+    from seakeep_model.waves import synthesize_components
+
+    nl = build_nonlinear(loads_hull(shallow_wigley(11)),
+                         NonlinearOptions(sections_method="lewis", n_coarse=10))
+    m, v = nl.model, nl.model.zero_input_variant
+    assert v.input == "wave.amplitude"
+    sea = synthesize_components(hs=4.0, tp=10.0, direction_deg=150.0, n=50, seed=1)
+    build = InputBuilder(m, sea, 5.0, None)
+    p = m.defaults("parameters")
+    rng = np.random.default_rng(1)
+    for t in rng.uniform(0.0, 100.0, 6):
+        u = build(np.array([t]))[0]
+        assert u[m.index("inputs", "wave.amplitude")] == 0.0
+        x = rng.normal(size=m.nx) * np.array([1.0, 0.05, 0.1, 0.5, 0.05, 0.1, 1.0])
+        x[0] += 3.0 * rng.uniform()
+        np.testing.assert_array_equal(np.asarray(v.ode(x, u, p)), np.asarray(m.ode(x, u, p)))
+        np.testing.assert_array_equal(np.asarray(v.out(x, u, p)), np.asarray(m.out(x, u, p)))
+    u[m.index("inputs", "wave.amplitude")] = 0.5     # and it is not the model at a != 0
+    assert np.max(np.abs(np.asarray(v.ode(x, u, p)) - np.asarray(m.ode(x, u, p)))) > 1e-6
+    # its evaluation costs fewer operations (the strips' included)
+    from build_fmu.codegen import instruction_cost
+
+    assert str(v.ode.instructions_sx()).count("nl_station_calm(") == 11
+    assert instruction_cost(v.ode) < 0.95 * instruction_cost(m.ode)

@@ -208,8 +208,21 @@ class ModelOptions:
 
 
 @dataclass(frozen=True)
+class ZeroInputVariant:
+    """The model's ode and out specialised to one input being 0 (`input`, by name): the same
+    values there (to rounding), fewer operations (the nonlinear model without its regular-wave
+    terms when wave.amplitude = 0). The FMU evaluates it instead of the full functions while
+    that input is 0 (build_fmu/codegen.py, skm_out_ode_zero)."""
+
+    input: str
+    ode: ca.Function
+    out: ca.Function
+
+
+@dataclass(frozen=True)
 class SymbolicModel:
-    """The model as CasADi functions plus the named variables (order = vector order)."""
+    """The model as CasADi functions plus the named variables (order = vector order).
+    zero_input_variant: optional `ZeroInputVariant` (None: none)."""
 
     states: tuple[Variable, ...]
     inputs: tuple[Variable, ...]
@@ -225,6 +238,7 @@ class SymbolicModel:
     radiation: RadiationStateSpace
     speed: SpeedStateSpace | None
     info: dict
+    zero_input_variant: ZeroInputVariant | None = None
 
     @property
     def nx(self) -> int:

@@ -190,7 +190,7 @@ from seakeep_model.motion.nonlinear.station_waves import (
 )
 from seakeep_model.motion.nonlinear.tables import N_MOMENTS, ImmersionTables, build_tables
 from seakeep_model.motion.radiation import RadiationStateSpace
-from seakeep_model.symbolic.model import SymbolicModel, Variable
+from seakeep_model.symbolic.model import SymbolicModel, Variable, ZeroInputVariant
 
 OCHI_FACTOR = 0.093   # threshold re-entry velocity / sqrt(g L) (Ochi 1964: 12 ft/s at 520 ft)
 
@@ -300,12 +300,27 @@ def _roll_data(hull, tb: ImmersionTables, gm0: float, opt: NonlinearOptions):
 
 
 def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearModel:
-    """The nonlinear heave-pitch-roll model of `hull` (a Hull or a built-in name/path)."""
+    """The nonlinear heave-pitch-roll model of `hull` (a Hull or a built-in name/path). With
+    the irregular sea's bases (wave_basis >= 1) its SymbolicModel carries the variant for
+    wave.amplitude = 0 (`ZeroInputVariant`: the same model built without the regular wave's
+    terms, ~15 % fewer operations a strip), which the FMU evaluates while that input is 0."""
     if isinstance(hull, str):
         from seakeep_model.hull import load_hull
 
         hull = load_hull(hull)
     opt = options or NonlinearOptions()
+    nl = _build(hull, opt, regular_wave=True)
+    if int(opt.wave_basis) == 0:
+        return nl
+    calm = _build(hull, dataclasses.replace(opt, tables=nl.tables), regular_wave=False)
+    variant = ZeroInputVariant("wave.amplitude", calm.model.ode, calm.model.out)
+    return dataclasses.replace(nl, model=dataclasses.replace(nl.model,
+                                                             zero_input_variant=variant))
+
+
+def _build(hull, opt: NonlinearOptions, regular_wave: bool) -> NonlinearModel:
+    """build_nonlinear's model; regular_wave False: wave.amplitude taken as the constant 0
+    (its terms left out; the input stays, with no effect)."""
     if not math.isinf(getattr(hull, "depth", math.inf)):
         raise SeakeepError("nonlinear model: deep water only (hull depth is finite)")
     tb = opt.tables or build_tables(hull, opt.n_fine, opt.n_coarse,
@@ -447,6 +462,8 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     wph = x[6]
     speed = ui["ship.speed"]
     amp, om = ui["wave.amplitude"], ui["wave.omega"]
+    if not regular_wave:
+        amp = ca.SX(0.0)
     mu = ui["wave.heading"] * (math.pi / 180.0)
     k = om**2 / g
     kc = k * ca.cos(mu)
@@ -483,7 +500,7 @@ def build_nonlinear(hull, options: NonlinearOptions | None = None) -> NonlinearM
     n_higher = int(tb.moments.shape[1]) - 2
     f_station = station_function(f_section, f_am_s, n_higher=n_higher, n_basis=n_basis,
                                  rho=rho, g=g, zs=zs, b_floor=b_floor, h_am=(ha_lo, ha_hi),
-                                 energy_form=opt.energy_form)
+                                 energy_form=opt.energy_form, regular_wave=regular_wave)
     cst = station_constants(f_section, xs, tb.a_full, tb.deck - 2.0 * dh)
     glob = ca.vertcat(zz, zd, c, s, thd, wph, speed, amp, om, k, kc, ca.cos(mu), omega_e,
                       pi["model.radiation_damping"])

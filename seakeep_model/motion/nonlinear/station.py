@@ -50,6 +50,7 @@ from __future__ import annotations
 import casadi as ca
 import numpy as np
 
+from seakeep_model.errors import SeakeepError
 from seakeep_model.motion.nonlinear.station_waves import BASIS_QUANTITIES, QUANTITIES
 
 GLOB_NAMES = ("Z", "Zd", "c", "s", "thd", "wph", "U", "amp", "om", "k", "kc", "cosmu",
@@ -87,7 +88,8 @@ def _smith(kc_, width, h, big_g, b_floor: float):
     return _clamp((width * e_top - kc_ * big_g) / ca.fmax(width, b_floor), 0.0, e_top)
 
 
-def _frozen_smith(n_k: int, n_higher: int, zs: float, b_floor: float) -> ca.Function:
+def _frozen_smith(n_k: int, n_higher: int, zs: float, b_floor: float,
+                  suffix: str = "") -> ca.Function:
     """(flag, cos(theta), wave numbers (n_k), section at the cap [Q, A, b, h_cap, M_n/n!])
     -> the n_k Smith factors of the section at the cap and their derivatives with respect to
     cos(theta) (2 n_k), or zeros when flag = 0: a CasADi Switch in an MX Function, so that the
@@ -103,18 +105,20 @@ def _frozen_smith(n_k: int, n_higher: int, zs: float, b_floor: float) -> ca.Func
     vals = ca.vertcat(*[_smith(kv[m] * c, b_cap, cap,
                                series(a_cap, first_cap, higher, -kv[m] * c * zs, zs), b_floor)
                         for m in range(n_k)])
-    f_on = ca.Function("nl_smith_cap_on", [c, kv, cap_v],
+    f_on = ca.Function("nl_smith_cap_on" + suffix, [c, kv, cap_v],
                        [ca.vertcat(vals, ca.jacobian(vals, c))])
-    f_off = ca.Function("nl_smith_cap_off", [c, kv, cap_v], [ca.SX.zeros(2 * n_k)])
-    switch = ca.Function.conditional("nl_smith_cap_switch", [f_off], f_on)
+    f_off = ca.Function("nl_smith_cap_off" + suffix, [c, kv, cap_v], [ca.SX.zeros(2 * n_k)])
+    switch = ca.Function.conditional("nl_smith_cap_switch" + suffix, [f_off], f_on)
     flag, cm, km, capm = (ca.MX.sym("flag"), ca.MX.sym("c"), ca.MX.sym("k", n_k),
                           ca.MX.sym("cap", 4 + n_higher))
-    return ca.Function("nl_smith_cap", [flag, cm, km, capm], [switch(flag, cm, km, capm)])
+    return ca.Function("nl_smith_cap" + suffix, [flag, cm, km, capm],
+                       [switch(flag, cm, km, capm)])
 
 
 def station_function(f_section: ca.Function, f_am: ca.Function, *, n_higher: int,
                      n_basis: int, rho: float, g: float, zs: float, b_floor: float,
-                     h_am: tuple[float, float], energy_form: bool) -> ca.Function:
+                     h_am: tuple[float, float], energy_form: bool,
+                     regular_wave: bool = True) -> ca.Function:
     """The SX Function of one strip (module docstring).
 
     f_section(i, a_full, h) -> (Q, A, b, [M_n / n!, n >= 2]): station i's section at
@@ -123,8 +127,13 @@ def station_function(f_section: ca.Function, f_am: ca.Function, *, n_higher: int
     b_floor: width below which the Smith factor is not used (m); h_am: the added-mass grid's
     range (m); energy_form: compute the partials of the fluid kinetic energy (dT_dz,
     dT_dth; 0 otherwise: they cost ~40 % of the strip, through the orbital velocity's
-    gradient, and only the energy-conserving form needs them).
+    gradient, and only the energy-conserving form needs them); regular_wave False: the strip
+    with the regular wave's amplitude the constant 0 (its input ignored), so its terms are
+    not in the code at all (the FMU's variant for wave.amplitude = 0: the same values).
     """
+    if not (regular_wave or n_basis):
+        raise SeakeepError("station_function: a strip without the regular wave needs the "
+                           "sea's bases (n_basis >= 1)")
     i = ca.SX.sym("i")
     cst = ca.SX.sym("cst", cst_size(n_higher))
     glob = ca.SX.sym("glob", GLOB_SIZE)
@@ -136,6 +145,8 @@ def station_function(f_section: ca.Function, f_am: ca.Function, *, n_higher: int
     geo_cap = [cst[6 + j] for j in range(n_higher)]
     zz, zd, c, s, thd, wph, speed, amp, om, k, kc, cosmu, omega_e, rad_on = (
         glob[j] for j in range(GLOB_SIZE))
+    if not regular_wave:
+        amp = ca.SX(0.0)
 
     def zeta_at(xe):
         return amp * ca.cos(kc * xe - wph)
@@ -167,9 +178,10 @@ def station_function(f_section: ca.Function, f_am: ca.Function, *, n_higher: int
     capped = h > cap
     # the Smith factors frozen at the deck edge, one per wave number, computed only while
     # the deck is under water (a Switch: its other case is zeros)
-    kappas = [k] + [kb[mb] for mb in range(n_basis)]
+    kappas = ([k] if regular_wave else []) + [kb[mb] for mb in range(n_basis)]
     n_k = len(kappas)
-    frozen_call = _frozen_smith(n_k, n_higher, zs, b_floor).call(
+    suffix = "" if regular_wave else "_calm"
+    frozen_call = _frozen_smith(n_k, n_higher, zs, b_floor, suffix).call(
         [ca.if_else(capped, 1.0, 0.0), c, ca.vertcat(*kappas),
          ca.vertcat(q_cap, a_cap, b_cap, cap, *geo_cap)], False, True)[0]
     # the strip is built on a placeholder of the frozen factors (independent of the
@@ -186,16 +198,19 @@ def station_function(f_section: ca.Function, f_am: ca.Function, *, n_higher: int
         return decay, big_g, ca.if_else(capped, frozen, _smith(kk * c, width, h, big_g,
                                                                b_floor))
 
-    decay, big_g, smith = wave_k(k, frozen_all[0])
     f_b = -rho * g * area
-    f_fk = rho * g * k * zeta_reg * decay * big_g
-    psi = kc * xe - wph
-    v_w = amp * om * decay * smith * (cosmu * ca.cos(psi) * s - ca.sin(psi) * c)
+    f_fk, v_w = ca.SX(0.0), ca.SX(0.0)
+    if regular_wave:
+        decay, big_g, smith = wave_k(k, frozen_all[0])
+        f_fk = rho * g * k * zeta_reg * decay * big_g
+        psi = kc * xe - wph
+        v_w = amp * om * decay * smith * (cosmu * ca.cos(psi) * s - ca.sin(psi) * c)
+    k0 = 1 if regular_wave else 0     # the bases' slots in kappas
     pos = [zz, c, s, wph]
     posd = [zd, -s * thd, c * thd, omega_e]
     if n_basis:   # each basis m: the same terms at k = kappa_m (station_waves.py)
         for mb in range(n_basis):
-            d_m, g_m, s_m = wave_k(kb[mb], frozen_all[1 + mb])
+            d_m, g_m, s_m = wave_k(kb[mb], frozen_all[k0 + mb])
             f_fk = f_fk + rho * g * kb[mb] * sea["zeta"][mb] * d_m * g_m
             v_w = v_w + d_m * s_m * (sea["vx"][mb] * s - sea["vz"][mb] * c)
         # the sea's inputs move in time: their rates join the directional derivative
@@ -232,7 +247,8 @@ def station_function(f_section: ca.Function, f_am: ca.Function, *, n_higher: int
     outs = ca.substitute([qz, qt, mprime, t_fluid, i_t, area, first, h, width, db_dh, f_b,
                           f_fk, f_m, w_rel, hdot, vdot, *partials], [frozen_all],
                          [frozen_call[:n_k]])
-    return ca.Function("nl_station", [i, cst, glob, kap, bet, sea_v, kb], [ca.vertcat(*outs)],
+    return ca.Function("nl_station" + suffix, [i, cst, glob, kap, bet, sea_v, kb],
+                       [ca.vertcat(*outs)],
                        ["i", "cst", "glob", "kap", "bet", "sea", "kb"], ["r"], {"cse": True})
 
 
