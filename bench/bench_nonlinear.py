@@ -40,6 +40,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 GOAL = 2000.0           # x real time, nonlinear FMU, 40 strips, 50 components, 0.05 s
+REPEATS = 5             # runs of each driver, the best reported (this VM's timings vary ~30 %)
 STEP = 0.05
 COMPONENTS = 50
 
@@ -143,23 +144,30 @@ def report(n_stations: int = 40, sea_s: float = 600.0) -> dict:
     with tempfile.TemporaryDirectory() as tmp_name:
         tmp = Path(tmp_name)
         hull = hull_file(tmp, n_stations)
+        exes = {}
         for kind in ("nonlinear", "linear"):
             t0 = time.perf_counter()
             sym = model_from_hull(hull, kind=kind)
             d = tmp / kind
             d.mkdir()
-            exe = compile_driver(sym, d)
-            build_s = time.perf_counter() - t0
-            cpu, rms = _drive(exe, sea_s)
-            out[kind] = {"states": sym.nx, "inputs": sym.nu, "build_s": build_s, "cpu_s": cpu,
-                         "integrator": sym.info.get("integrator", "sdirk2"),
-                         "realtime_factor": sea_s / cpu, "heave_rms_m": rms}
+            exes[kind] = compile_driver(sym, d)
+            out[kind] = {"states": sym.nx, "inputs": sym.nu,
+                         "build_s": time.perf_counter() - t0,
+                         "integrator": sym.info.get("integrator", "sdirk2")}
+        runs: dict[str, list] = {kind: [] for kind in exes}
+        for _ in range(REPEATS):        # interleaved: both see the same machine load
+            for kind, exe in exes.items():
+                runs[kind].append(_drive(exe, sea_s))
+        for kind, rows in runs.items():
+            cpu, rms = min(rows)          # best of REPEATS (the runs are bitwise equal)
+            out[kind].update(cpu_s=cpu, cpu_s_runs=[r[0] for r in rows],
+                             realtime_factor=sea_s / cpu, heave_rms_m=rms)
         out["station_fill_us"] = fill_cost_us(n_stations, tmp)
     steps = sea_s / STEP
     out["nonlinear_us_per_step"] = 1e6 * out["nonlinear"]["cpu_s"] / steps
-    # station fills per step: ROS2's stages are at the step's ends (the end's fill is the next
-    # step's start: one a step), SDIRK2's at t + gamma h and t + h (two)
-    out["station_fills_per_step"] = 1 if out["nonlinear"]["integrator"] == "ros2" else 2
+    # station fills per step: SDIRK2's stages are at t + gamma h and t + h (two); ROS2's and
+    # LAM3's evaluations at the step's ends (the end's fill is the next step's start: one)
+    out["station_fills_per_step"] = 2 if out["nonlinear"]["integrator"] == "sdirk2" else 1
     out["station_fill_share"] = (out["station_fills_per_step"] * out["station_fill_us"]
                                  / out["nonlinear_us_per_step"])
     out["nonlinear_over_linear_time"] = out["nonlinear"]["cpu_s"] / out["linear"]["cpu_s"]

@@ -159,7 +159,11 @@ naming the variable.</p>
 """
 
 
-LARGE_SOURCE = 1_000_000   # bytes: generated code this big is compiled at -O1 (see below)
+# bytes: generated code this big is compiled at -O1 (see compile_shared). Since the nonlinear
+# model's strip is written once (one function called per station) its C is mostly tables: 7.8
+# MB for 40 strips, at -O2 17 s to compile (12 s at -O1) and 6 % faster; only an unrolled
+# model of ~30 MB (1e5 straight-line instructions a function) needs -O1
+LARGE_SOURCE = 16_000_000
 
 
 def stability_check(model) -> list[tuple[float, float]]:
@@ -191,9 +195,9 @@ def stability_check(model) -> list[tuple[float, float]]:
 def compile_shared(build: Path, sources: list[str], output: Path, defines: list[str],
                    extra_flags: tuple[str, ...] = ()) -> None:
     """Compile `sources` in `build` (cc -O2 -fPIC, two at a time) and link `output`
-    (-shared). Generated files over LARGE_SOURCE bytes (the CasADi code of a big nonlinear
-    model: ~1e5 straight-line instructions) use -O1, which compiles 3x faster for little
-    run-time loss on straight-line code."""
+    (-shared). Generated files over LARGE_SOURCE bytes (CasADi code with ~1e5 straight-line
+    instructions a function) use -O1, which compiles 3x faster for little run-time loss on
+    straight-line code."""
     cc = shutil.which("cc") or shutil.which("gcc")
     if not cc:
         raise SeakeepError("no C compiler found (cc/gcc): install one to build FMUs")

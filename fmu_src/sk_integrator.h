@@ -1,6 +1,8 @@
-/* sk_integrator.h -- the FMU's internal integrators (per model, sk_model.integrator): ROS2,
- * a linearly implicit W-method for models with an expensive right-hand side (sk_ros2_step,
- * below), and this default: 2-stage SDIRK, gamma = 1 - 1/sqrt(2)
+/* sk_integrator.h -- the FMU's internal integrators (per model, sk_model.integrator): LAM3,
+ * a linearly implicit Adams-Moulton 3 with ONE evaluation a step for models with an expensive
+ * right-hand side that are not stiff (sk_lam3_step, below), ROS2, a linearly implicit
+ * W-method with two (sk_ros2_step, below; it also starts LAM3), and this default: 2-stage
+ * SDIRK, gamma = 1 - 1/sqrt(2)
  * (L-stable, stiffly accurate, order 2), simplified Newton iterations on the Jacobian of the
  * right-hand side.  The Newton matrix I - gamma h J is factorised (LU with threshold partial
  * pivoting, after a sparsity-preserving symmetric ordering) and its factors are kept in

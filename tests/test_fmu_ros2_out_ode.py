@@ -345,9 +345,9 @@ def test_w_max_age_from_the_model_info(model):
     plain = dataclasses.replace(model, info=info)
     assert model_w_max_age(plain) == ROS2_W_MAX_AGE == 20
     table = build_table(plain, max_step=DT)
-    assert ".w_max_age = 20\n" in generate_model_data(plain, table, "m", "T", 1e9, 9.81)
+    assert ".w_max_age = 20,\n" in generate_model_data(plain, table, "m", "T", 1e9, 9.81)
     aged = dataclasses.replace(model, info={**info, "w_max_age": 400})
-    assert ".w_max_age = 400\n" in generate_model_data(aged, table, "m", "T", 1e9, 9.81)
+    assert ".w_max_age = 400,\n" in generate_model_data(aged, table, "m", "T", 1e9, 9.81)
     for bad in (0, 2.5, "20", True):
         with pytest.raises(SeakeepError, match="w_max_age"):
             model_w_max_age(dataclasses.replace(model, info={**info, "w_max_age": bad}))
