@@ -14,17 +14,18 @@ time.
 quick=True: 11 stations, 60 s of sea (a smoke run). Full: 40 stations, 600 s of sea (the
 build takes ~35 s: one strip function called per station keeps the generated C small).
 
-Measured (2026-12-15, this 2-core machine): 40 strips: nonlinear 633 x real time (79 us a
-step), linear 19 300 x in the same run (29 600 x in a quieter one), ratio 31; one
-station-sea fill 7.5-10 us; heave RMS 0.626 m nonlinear, 0.628 m linear. Goal 2000 x: not
-met. Callgrind, instructions a step (889k): outputs + first ROS2 stage (skm_out_ode) 358k,
-second stage (skm_ode) 340k, station fill 127k, Jacobian every 100 steps 41k; inside a model
-evaluation, one strip is ~8 500 instructions (the table lookups through casadi_interpn ~17 %
-of the step, 12 exp, the k-dependent terms of the regular wave and 5 sea bases about half).
-History: 27 x (1.85 ms a step) with the unrolled 30 MB model and SDIRK2 (7.8 evaluations a
-step, ~15 min to compile); the strip written once (station.py) and ROS2 (2 evaluations, one
-shared with the outputs) gave the rest. Fill since the SSE2 station sums: 40 strips 7.5 us
-(17.9 us before, 2.4 x), 11 strips 2.5 us (5.3 us), the same values bit for bit.
+Measured (2026-12-15, this 2-core machine, best of 5 runs; the VM's speed drifts by up to 40
+% over minutes): 40 strips: nonlinear 1 817 x and 1 856 x real time in two runs (27 us a
+step) and 1 294 x in a third on a slower machine state (the linear FMU 28 800 x, 24 000 x
+and 27 100 x beside them); one station-sea fill 3.2 us (AVX2); heave RMS 0.626 m nonlinear,
+0.628 m linear. Goal 2000 x: not met. Callgrind (stable): 303k instructions a step (the 600
+s run, 3.64e9 in all). History: 27 x (1.85 ms a step) with the unrolled 30 MB model and
+SDIRK2 (7.8 evaluations a step, ~15 min to compile); 510-633 x with the strip written once
+(station.py) and ROS2 (2 evaluations, 889k instructions a step); now LAM3 (one evaluation a
+step, the one that gives the outputs), the AVX2 station sums (7.5 -> 3.2 us), the table rows
+fetched by parametric slices instead of an interpolant (~1 500 instructions a strip less),
+the frozen Smith factors' rate without a derivative call, W kept 400 steps, the
+wave.amplitude = 0 variant (11 % fewer operations a strip) and the generated C at -O2.
 
     .venv/bin/python bench/bench_nonlinear.py [--quick] [--json]
 """
