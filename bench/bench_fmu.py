@@ -76,20 +76,16 @@ def _model(kind: str):
 
 
 def compile_driver(fmu: Path, tmp: Path) -> Path:
-    """The C driver linked with every C source the FMU ships (FMI 2 adapter), compiled as the
-    FMU's binary is (build_fmu.build.compile_objects: its flags, and the generated code's
-    x86-64-v3 copy where the compiler can)."""
-    from build_fmu.build import compile_objects
-
+    """The C driver linked with every C source the FMU ships (FMI 2 adapter), -O2 as the FMU."""
     src = tmp / "unzipped"
     with zipfile.ZipFile(fmu) as z:
         z.extractall(src)
     s = src / "sources"
-    files = [ROOT / "fmu_src" / "driver" / "sk_driver.c"] + sorted(
-        f for f in s.glob("*.c") if f.name != "fmi3.c")
-    objects = compile_objects(s, files, ["SK_HAVE_WAVES"])
+    sources = sorted(str(f) for f in s.glob("*.c") if f.name != "fmi3.c")
     exe = tmp / "sk_driver"
-    subprocess.run(["cc", *objects, "-o", str(exe), "-lm"], check=True, capture_output=True)
+    subprocess.run(["cc", "-std=c99", "-O2", "-DSK_HAVE_WAVES", "-I", str(s),
+                    str(ROOT / "fmu_src" / "driver" / "sk_driver.c"), *sources, "-o", str(exe),
+                    "-lm"], check=True, capture_output=True)
     return exe
 
 

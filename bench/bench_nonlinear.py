@@ -48,15 +48,27 @@ COMPONENTS = 50
 
 def compile_driver(model, directory: Path) -> Path:
     """The C driver linked with the FMU's generated and hand-written sources (FMI 2 adapter),
-    compiled as the FMU's binary is (build_fmu.build.compile_objects: the same flags, and the
-    generated code's x86-64-v3 copy where the compiler can): the same code without building
-    the archive first."""
-    from build_fmu.build import compile_objects, generate_sources
+    compiled as the FMU's binary is (build_fmu.build: -O1 for generated files over
+    LARGE_SOURCE bytes, -O2 otherwise; two at a time): the same code without building the
+    archive first (one compile of the large generated file instead of two)."""
+    from build_fmu.build import LARGE_SOURCE, generate_sources
 
     _, sources, defines, _ = generate_sources(model, directory, 2, "bench", STEP)
-    files = [ROOT / "fmu_src" / "driver" / "sk_driver.c"] + [
-        directory / f for f in sources if f != "fmi3.c"]
-    objects = compile_objects(directory, files, defines)
+    sources = [f for f in sources if f != "fmi3.c"]
+    flags = ["-std=c99", *[f"-D{d}" for d in defines], "-I", str(directory)]
+    jobs, objects = [], []
+    files = [(ROOT / "fmu_src" / "driver" / "sk_driver.c")] + [directory / f for f in sources]
+    for src in sorted(files, key=lambda f: -f.stat().st_size):
+        opt = "-O1" if src.stat().st_size > LARGE_SOURCE else "-O2"
+        obj = directory / (src.name + ".o")
+        objects.append(str(obj))
+        jobs.append(subprocess.Popen(["cc", opt, *flags, "-c", str(src), "-o", str(obj)]))
+        if len(jobs) >= 2:
+            if jobs.pop(0).wait():
+                raise RuntimeError(f"compiling for the driver failed ({src.name})")
+    for job in jobs:
+        if job.wait():
+            raise RuntimeError("compiling for the driver failed")
     exe = directory / "sk_driver"
     subprocess.run(["cc", *objects, "-o", str(exe), "-lm"], check=True, capture_output=True)
     return exe

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import hashlib
 import math
-import re
 import uuid
 from pathlib import Path
 
@@ -358,8 +357,7 @@ const sk_model SK_MODEL = {{
     .out_ode = {out_ode},
     .w_max_age = {model_w_max_age(model)},
     .out_ode_zero = {out_ode_zero},
-    .zero_input = {zero_input},
-    .code_name = sk_code_name
+    .zero_input = {zero_input}
 }};
 """)
     if provides_derivatives(model):
@@ -367,48 +365,7 @@ const sk_model SK_MODEL = {{
     else:   # NULL functions: sk_derivatives.c reports "not provided"
         blocks = ", ".join("{0, 0, 0}" for _ in JACOBIANS)
     lines.append(f"const sk_jacobians SK_JACOBIANS = {{\n    {blocks}\n}};\n")
-    return _with_x86v3_dispatch("\n".join(lines))
-
-
-_EVAL_ENTRY = re.compile(r"\{" + PREFIX + r"([A-Za-z0-9_]+), " + PREFIX + r"\1_work, ")
-
-
-def _with_x86v3_dispatch(text: str) -> str:
-    """model_data.c with every function entry {skm_NAME, skm_NAME_work, ...} evaluated
-    through SK_EVAL(NAME): skm_NAME itself, or, built with SK_HAVE_X86V3 (build.py compiles
-    the generated code a second time for x86-64 CPUs with AVX2 and FMA, its functions named
-    skm_v3_NAME), a wrapper that calls skm_v3_NAME when the CPU has both (decided when the
-    library is loaded; the environment variable SK_NO_X86V3 = anything but "" or "0" keeps
-    the portable code)."""
-    names = sorted(set(_EVAL_ENTRY.findall(text)))
-    sig = "(const double **arg, double **res, long long *iw, double *w, int mem)"
-    wrappers = "\n".join(
-        f"int {PREFIX}v3_{n}{sig};\n"
-        f"static int sk_{n}_eval{sig}\n{{\n    return sk_v3 ? {PREFIX}v3_{n}(arg, res, iw, w, "
-        f"mem) : {PREFIX}{n}(arg, res, iw, w, mem);\n}}" for n in names)
-    block = f"""#ifdef SK_HAVE_X86V3
-#include <stdlib.h>
-#include <string.h>
-static int sk_v3;   /* 1: evaluate the x86-64-v3 copy of the generated code */
-__attribute__((constructor)) static void sk_choose_x86v3(void)
-{{
-    const char *no = getenv("SK_NO_X86V3");
-    __builtin_cpu_init();
-    sk_v3 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")
-            && !(no && *no && strcmp(no, "0") != 0);
-}}
-{wrappers}
-#define SK_EVAL(name) sk_##name##_eval
-static const char *sk_code_name(void) {{ return sk_v3 ? "x86-64-v3" : "portable"; }}
-#else
-#define SK_EVAL(name) {PREFIX}##name
-static const char *sk_code_name(void) {{ return "portable"; }}
-#endif
-"""
-    marker = "static const sk_var VARS["
-    text = _EVAL_ENTRY.sub(lambda m: "{SK_EVAL(" + m.group(1) + "), " + PREFIX + m.group(1)
-                           + "_work, ", text)
-    return text.replace(marker, block + "\n" + marker, 1)
+    return "\n".join(lines)
 
 
 def _event_arrays(model, table: VariableTable) -> list[str]:

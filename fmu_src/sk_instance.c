@@ -754,10 +754,9 @@ void sk_log_statistics(sk_instance *s)
     sk_log(s, SK_OK, "logAll", "integrator %s: %ld steps, %ld right-hand sides, %ld Jacobians, "
            "%ld factorisations, %ld wave fills, %ld ROS2 starts of LAM3; model evaluations: "
            "%ld out_ode (%ld of them its variant for a zero input), %ld ode, %ld out, %ld "
-           "first stages from the out_ode cache; generated code %s",
+           "first stages from the out_ode cache",
            integrator_name(s->m), q->n_steps, q->n_rhs, q->n_jac, q->n_lu, s->n_fill,
-           q->n_start, s->n_out_ode, s->n_out_ode_zero, s->n_ode, s->n_out, s->n_cached_stage,
-           s->m->code_name ? s->m->code_name() : "portable");
+           q->n_start, s->n_out_ode, s->n_out_ode_zero, s->n_ode, s->n_out, s->n_cached_stage);
 }
 
 /* ---- state save / restore ------------------------------------------------------------- */

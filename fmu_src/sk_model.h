@@ -115,10 +115,6 @@ typedef struct {
      * none. */
     sk_function out_ode_zero;
     int zero_input;
-    /* which copy of the generated code the functions above evaluate: "x86-64-v3" (built for
-     * CPUs with AVX2 and FMA, chosen when the library is loaded: build_fmu/build.py) or
-     * "portable"; NULL: portable */
-    const char *(*code_name)(void);
 } sk_model;
 
 enum { SK_INT_SDIRK2 = 0, SK_INT_ROS2 = 1, SK_INT_LAM3 = 2 };

@@ -15,8 +15,6 @@ history (two ROS2 steps), the same value does not.
 from __future__ import annotations
 
 import re
-import subprocess
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -227,7 +225,6 @@ def _run_fmu(path: str, change_at: float | None = None, amp: float = 1.0,
         r"(\d+) (steps|right-hand sides|Jacobians|factorisations|wave fills|ROS2 starts|"
         r"out_ode|ode|out|of them)\b", stats[0])}
     counts["name"] = stats[0].split()[1].rstrip(":")
-    counts["code"] = stats[0].split("generated code ")[-1].strip()
     return {k: np.array(v) for k, v in out.items()}, counts
 
 
@@ -295,50 +292,3 @@ def test_nonlinear_fmu_in_a_sea_takes_the_zero_amplitude_variant(nonlinear):
                                atol=1e-13)
     _, st1 = _run_fmu(path, amp=1.0, sea=SEA)
     assert st1["of them"] == 0
-
-
-def _cpu_has_avx2_fma() -> bool:
-    try:
-        flags = Path("/proc/cpuinfo").read_text()
-    except OSError:
-        return False
-    return " avx2" in flags and " fma" in flags
-
-
-def test_fmu_evaluates_its_x86v3_copy_where_the_cpu_can(nonlinear, tmp_path):
-    """The FMU's binary holds the generated code twice (build_fmu/build.py: portable, and for
-    x86-64 CPUs with AVX2 and FMA, skm_v3_*), and model_data.c takes the second where the CPU
-    has both (the terminate statistics name it) unless SK_NO_X86V3 is set. Compiled without
-    contraction into fused multiply-adds it computes the same IEEE operations: the same
-    motions bit for bit. Each FMPy run in its own process (the choice is made when the
-    library is loaded); the sources in the FMU build the portable code only."""
-    import os
-    import shutil
-    import sys
-    import zipfile
-
-    if not _cpu_has_avx2_fma() or shutil.which("nm") is None:
-        pytest.skip("needs an x86-64 CPU with AVX2 and FMA, and nm")
-    _, path = nonlinear
-    with zipfile.ZipFile(path) as z:
-        lib = next(n for n in z.namelist() if n.startswith("binaries/") and n.endswith(".so"))
-        (tmp_path / "lib.so").write_bytes(z.read(lib))
-        assert "sources/skm_x86v3.h" not in z.namelist()
-    symbols = subprocess.run(["nm", str(tmp_path / "lib.so")], capture_output=True,
-                             text=True).stdout
-    assert "skm_v3_out_ode" in symbols and "skm_out_ode" in symbols
-    _, st = _run_fmu(path)
-    assert st["code"] == "x86-64-v3"
-    script = ("import sys, numpy as np; from fmpy import simulate_fmu; "
-              "r = simulate_fmu(sys.argv[1], stop_time=40.0, output_interval=0.05, "
-              "start_values={'wave.amplitude': 1.0, 'wave.omega': 0.75, 'ship.speed': 5.0, "
-              "'solver.max_step': 0.05}, output=['motion.heave', 'slam.pressure']); "
-              "np.save(sys.argv[2], np.stack([r['motion.heave'], r['slam.pressure']]))")
-    runs = {}
-    for name, env in (("v3", {}), ("portable", {"SK_NO_X86V3": "1"})):
-        out = tmp_path / f"{name}.npy"
-        subprocess.run([sys.executable, "-c", script, path, str(out)], check=True,
-                       env={**os.environ, **env}, timeout=300)
-        runs[name] = np.load(out)
-    assert np.max(np.abs(runs["portable"][0])) > 0.1
-    np.testing.assert_array_equal(runs["v3"], runs["portable"])
