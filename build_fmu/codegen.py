@@ -239,9 +239,10 @@ def out_ode_function(model, variant: bool = False):
 
 def generate_casadi(model, directory: Path) -> None:
     """skm_casadi.c/.h with skm_ode, skm_out and the Jacobians skm_ode_jac_x/u/p,
-    skm_out_jac_x/u/p (dense outputs), and for ROS2 models skm_out_ode. SX functions are
-    re-built with common-subexpression elimination (identical operations, so identical
-    results, ~30 % less code); other functions are wrapped as MX and expanded if possible."""
+    skm_out_jac_x/u/p (dense outputs), and for ROS2 and LAM3 models skm_out_ode (and
+    skm_out_ode_zero with a zero-input variant). SX functions are re-built with
+    common-subexpression elimination (identical operations, so identical results, ~30 % less
+    code); other functions are wrapped as MX and expanded if possible."""
     gen = ca.CodeGenerator("skm_casadi.c", {"with_header": True, "prefix": PREFIX,
                                             "with_export": False, "casadi_int": "long long int",
                                             "casadi_real": "double"})

@@ -166,7 +166,7 @@ sk_instance *sk_new(const sk_model *m, const char *name, int is_cs, sk_log_fn lo
     s->xdot_buf = calloc(nx, sizeof(double));
     fns[0] = &m->ode; fns[1] = &m->jac_x; fns[2] = &m->out;
     fns[3] = &m->events; fns[4] = &m->events_gated;    /* event counters: {0} when none */
-    fns[5] = &m->out_ode;                              /* ROS2 models: {0} when none */
+    fns[5] = &m->out_ode;                              /* ROS2, LAM3: {0} when none */
     fns[6] = &m->out_ode_zero;                         /* {0} when none */
     for (k = 0; k < 7; k++) {
         if (!fns[k]->work) continue;

@@ -101,12 +101,13 @@ typedef struct {
      * model.info["integrator"] by codegen.py (designated initializer): SK_INT_SDIRK2 (the
      * default, 0), SK_INT_ROS2 or SK_INT_LAM3 (one evaluation a step; ROS2 starts it). */
     int integrator;
-    /* ROS2 models only (codegen.py, designated initializers): out_ode(x, u, p) -> (y, xdot),
-     * the outputs and the derivatives in one CasADi function (common subexpressions shared:
-     * about the cost of out alone, since the outputs hold the accelerations), {0, 0, 0}: none.
-     * The runtime evaluates it for the outputs and at every ROS2 first stage, so the outputs
-     * at a communication point and the next step's first stage cost one evaluation.
-     * w_max_age: steps ROS2 keeps its W (model.info["w_max_age"], default 20; 0: that default). */
+    /* ROS2 and LAM3 models only (codegen.py, designated initializers): out_ode(x, u, p) ->
+     * (y, xdot), the outputs and the derivatives in one CasADi function (common
+     * subexpressions shared: about the cost of out alone, since the outputs hold the
+     * accelerations), {0, 0, 0}: none. The runtime evaluates it for the outputs and at every
+     * ROS2 first stage and LAM3 step, so the outputs at a communication point and the next
+     * step's first evaluation are one. w_max_age: steps ROS2 and LAM3 keep their W
+     * (model.info["w_max_age"], default 20; 0: that default). */
     sk_function out_ode;
     int w_max_age;
     /* out_ode specialised to the input at value offset zero_input being 0 (codegen.py,
