@@ -12,6 +12,7 @@ import math
 import sys
 from pathlib import Path
 
+import casadi as ca
 import numpy as np
 import pytest
 
@@ -176,13 +177,16 @@ def test_ode_code_does_not_grow_with_the_stations(tmp_path):
     """The strip is one Function called per station: the ODE's own operations grow by a
     call and a few sums per station (< 150 a station, against ~2400 inside the strip and
     ~4200 a station when it was unrolled), and the strip Function is the same size for 11
-    and 21 stations (its tables are shared inputs, not code)."""
+    and 21 stations (its tables are shared inputs, not code; constants not counted: CasADi
+    stores an equal constant once, and the station count's clamp bound 10 can coincide with
+    a series coefficient)."""
     sizes, strip = {}, {}
     for n in (11, 21):
         hull = load_hull(str(hull_file(tmp_path, n)))
         nl = build_nonlinear(hull)
         sizes[n] = nl.model.ode.n_instructions()
-        strip[n] = nl.station.n_instructions()
+        f = nl.station
+        strip[n] = sum(f.instruction_id(k) != ca.OP_CONST for k in range(f.n_instructions()))
         calls = str(nl.model.ode.instructions_sx()).count("nl_station(")
         assert calls == n
     assert (sizes[21] - sizes[11]) / 10 < 150

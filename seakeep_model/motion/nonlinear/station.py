@@ -41,8 +41,18 @@ evaluates both cases: they were a quarter of the strip); the series is Horner's 
 moments divided by n!; the time derivatives use d/dt cos = -sin theta', d/dt sin =
 cos theta' on cos and sin as inputs. The ODE, its Jacobian and the outputs agree with the
 unrolled model to 1e-13, 4e-13 and 3e-10 relative (rounding; measured at random states).
-Cost: ~1 800 SX operations a strip with 5 sea bases (~7 300 machine instructions with the
-two table lookups and 12 exp; the unrolled form was ~4 240 operations a station).
+
+The orbital velocity's rate (wdot, in the momentum form d/dt(m' w)) takes the rate of each
+depth integral G = int int e^{-k' z} dA (z about the design waterline, wet where z >= -h)
+from the identity dG/dh = b e^{k' h} (the strip added at the surface) plus dG/dk' from the
+series, instead of differentiating the series through the moment tables: the Smith factors
+are built on placeholders of G, as on those of the frozen factors. The tables satisfy the
+identity to their spline error (the rates equal central differences in time to 1e-6,
+tests/test_nonlinear_station.py); the ODE is the model with this rate, and its Jacobian
+stays the exact derivative of it. ~190 operations a strip fewer (11 %).
+Cost: ~1 550 SX operations a strip with 5 sea bases (calm-variant strip; ~3 700 machine
+instructions with the two table lookups and 10 exp; the unrolled form was ~4 240 operations
+a station).
 """
 
 from __future__ import annotations
@@ -79,6 +89,15 @@ def series(area, first, scaled: list, kz, zs: float):
     for m_n in reversed(scaled):
         total = m_n + kz * total
     return area + kz * (first / zs + kz * total)
+
+
+def series_dkz(first, scaled: list, kz, zs: float):
+    """dG/d(kz) of `series` (the same arguments but the area): first / zs + d/dkz of the
+    higher terms, by Horner's rule on the derivative's coefficients (n M_n / n!)."""
+    total = 0.0
+    for n, m_n in reversed(list(enumerate(scaled, start=2))):
+        total = n * m_n + kz * total
+    return first / zs + kz * total
 
 
 def _smith(kc_, width, h, big_g, b_floor: float):
@@ -187,37 +206,46 @@ def station_function(f_section: ca.Function, f_am: ca.Function, *, n_higher: int
     # the strip is built on a placeholder of the frozen factors (independent of the
     # positions), their rates added by hand from the Switch's d/dc, then substituted
     frozen_all = ca.SX.sym("frozen", n_k)
+    # likewise the depth integrals G in the Smith factors: their rates come from the exact
+    # identity dG/dh = b e^{k' h} and the series' d/dkz (below), not through the tables
+    g_all = ca.SX.sym("g", n_k)
+    g_values, g_rates = [], []
+    # the motion's and the sea's states and their rates, for the directional derivatives
+    # (h depends on the sea's elevation through its total only: its rate on basis 0)
+    pos = [zz, c, s, wph]
+    posd = [zd, -s * thd, c * thd, omega_e]
+    if n_basis:
+        pos += [sea["zeta"][0], sea["slope"], *sea["vz"], *sea["vx"]]
+        posd += [sea["zeta_rate"], sea["slope_rate"], *sea["vz_rate"], *sea["vx_rate"]]
+    pos_v, posd_v = ca.vertcat(*pos), ca.vertcat(*posd)
+    hdot = ca.jtimes(h, pos_v, posd_v)
 
-    def wave_k(kk, frozen):
-        """(decay e^{-k r0}, G, Smith factor) of the section for wave number kk (frozen: its
-        deck-edge Smith factor): the one place of the k-dependent wave terms (the regular
-        wave's k, the sea's bases)."""
+    def wave_k(kk, m):
+        """(decay e^{-k r0}, G, Smith factor) of the section for wave number kk, slot m of
+        kappas: the one place of the k-dependent wave terms (the regular wave's k, the sea's
+        bases)."""
         kz = -kk * c * zs
         big_g = series(area, first, geo_hi, kz, zs)   # int int exp(-k cos(th) z) dA
+        g_values.append(big_g)
+        g_rates.append(width * ca.exp(kk * c * h) * hdot
+                       + series_dkz(first, geo_hi, kz, zs) * (-kk * zs) * (-s * thd))
         decay = ca.exp(-kk * r0)
-        return decay, big_g, ca.if_else(capped, frozen, _smith(kk * c, width, h, big_g,
-                                                               b_floor))
+        return decay, big_g, ca.if_else(capped, frozen_all[m],
+                                        _smith(kk * c, width, h, g_all[m], b_floor))
 
     f_b = -rho * g * area
     f_fk, v_w = ca.SX(0.0), ca.SX(0.0)
     if regular_wave:
-        decay, big_g, smith = wave_k(k, frozen_all[0])
+        decay, big_g, smith = wave_k(k, 0)
         f_fk = rho * g * k * zeta_reg * decay * big_g
         psi = kc * xe - wph
         v_w = amp * om * decay * smith * (cosmu * ca.cos(psi) * s - ca.sin(psi) * c)
     k0 = 1 if regular_wave else 0     # the bases' slots in kappas
-    pos = [zz, c, s, wph]
-    posd = [zd, -s * thd, c * thd, omega_e]
     if n_basis:   # each basis m: the same terms at k = kappa_m (station_waves.py)
         for mb in range(n_basis):
-            d_m, g_m, s_m = wave_k(kb[mb], frozen_all[k0 + mb])
+            d_m, g_m, s_m = wave_k(kb[mb], k0 + mb)
             f_fk = f_fk + rho * g * kb[mb] * sea["zeta"][mb] * d_m * g_m
             v_w = v_w + d_m * s_m * (sea["vx"][mb] * s - sea["vz"][mb] * c)
-        # the sea's inputs move in time: their rates join the directional derivative
-        # (h depends on the elevation through its total only: its rate on basis 0)
-        pos += [sea["zeta"][0], sea["slope"], *sea["vz"], *sea["vx"]]
-        posd += [sea["zeta_rate"], sea["slope_rate"], *sea["vz_rate"], *sea["vx_rate"]]
-    pos_v, posd_v = ca.vertcat(*pos), ca.vertcat(*posd)
     mp_inf = f_am(i, _clamp(h, h_am[0], h_am[1]))
     mprime = mp_inf * kap
     bprime = mp_inf * bet * rad_on
@@ -225,16 +253,16 @@ def station_function(f_section: ca.Function, f_am: ca.Function, *, n_higher: int
     mdot = ca.jtimes(mprime, pos_v, posd_v)
     # d/dt of the frozen factors: d/dc times dc/dt = -sin(theta) theta'
     frozen_rate = frozen_call[n_k:] * (-s * thd)
-    vdot = ca.jtimes(v_w, pos_v, posd_v) + ca.jtimes(v_w, frozen_all, frozen_rate)
-    hdot = ca.jtimes(h, pos_v, posd_v)
+    vdot = ca.jtimes(v_w, pos_v, posd_v) + ca.jtimes(v_w, frozen_all, frozen_rate) \
+        + ca.jtimes(v_w, g_all, ca.vertcat(*g_rates))
     f_m = -(mprime * (-zd * thd * s + speed * c * thd - vdot) + w_rel * mdot) - bprime * w_rel
     qz = f_b + f_fk + c * f_m
     qt = rho * g * (xi * c * area + s * first) - xi * c * f_fk - xi * f_m + speed * mprime * w_rel
     t_fluid = 0.5 * mprime * w_rel**2
     i_t = width**3 / 12.0
     # partials w.r.t. (Z, theta) of the quantities the outer model differentiates
-    quantities = ca.vertcat(t_fluid, i_t, area, first) if energy_form else \
-        ca.vertcat(i_t, area, first)
+    quantities = ca.vertcat(ca.substitute(t_fluid, g_all, ca.vertcat(*g_values)), i_t, area,
+                            first) if energy_form else ca.vertcat(i_t, area, first)
     jac = ca.jacobian(quantities, ca.vertcat(zz, c, s))
     jac_c = jac[:, 1] + ca.mtimes(ca.jacobian(quantities, frozen_all), frozen_call[n_k:])
     d_th = jac_c * (-s) + jac[:, 2] * c
@@ -245,8 +273,8 @@ def station_function(f_section: ca.Function, f_am: ca.Function, *, n_higher: int
     # pressure): b depends on Z through h only (chain rule, exact)
     db_dh = ca.jtimes(width, zz, 1.0) / ca.jtimes(h, zz, 1.0)
     outs = ca.substitute([qz, qt, mprime, t_fluid, i_t, area, first, h, width, db_dh, f_b,
-                          f_fk, f_m, w_rel, hdot, vdot, *partials], [frozen_all],
-                         [frozen_call[:n_k]])
+                          f_fk, f_m, w_rel, hdot, vdot, *partials], [frozen_all, g_all],
+                         [frozen_call[:n_k], ca.vertcat(*g_values)])
     return ca.Function("nl_station" + suffix, [i, cst, glob, kap, bet, sea_v, kb],
                        [ca.vertcat(*outs)],
                        ["i", "cst", "glob", "kap", "bet", "sea", "kb"], ["r"], {"cse": True})
