@@ -23,12 +23,12 @@ N_OUT = 20      # values per cell: 2048 // 20 -> blocks of 64 cells
 
 
 def _integer_columns(n_cells: int, rng) -> np.ndarray:
-    """(n_cells, N_OUT) exactly storable values: integers up to 2^52 in magnitude (the peak
-    of a column fixes its scale; the peak 2^52 - 1 gives scale 1), some scaled by powers of
+    """(n_cells, N_OUT) exactly storable values: integers up to 2^51 in magnitude (the peak
+    of a column fixes its scale; the peak 2^51 - 1 gives scale 1), some scaled by powers of
     two, zeros of both signs, and the extremes of the range."""
-    m = rng.integers(-2**52 + 1, 2**52, size=(n_cells, N_OUT)).astype(float)
-    m[0] = 2.0**52 - 1.0                                  # each column's peak: scale 1
-    m[1, :5] = -(2.0**52 - 1.0)
+    m = rng.integers(-2**51 + 1, 2**51, size=(n_cells, N_OUT)).astype(float)
+    m[0] = 2.0**51 - 1.0                                  # each column's peak: scale 1
+    m[1, :5] = -(2.0**51 - 1.0)
     m[2, :5], m[3, :5] = 0.0, -0.0
     m[4:40, 5] = rng.integers(-3, 4, size=36)              # small integers beside the peak
     return m * np.ldexp(1.0, np.arange(N_OUT) - 10)[None, :]   # exact column scales 2^e

@@ -29,13 +29,17 @@ a non-differentiable function (is_diff_in False) to NaN (even with a zero seed; 
 differentiable one would get a derivative call), so each fetched value passes through floor:
 its derivative is the constant 0, which CasADi's SX simplification multiplies into the NaN to
 give a structural zero: no derivative call is generated at all. Each coefficient c is stored
-exactly as an integer m with a power-of-two scale per output column (c = m 2^e, |m| <= 2^52;
-the stored value is c rounded to 2^-52 of the column's largest magnitude), and the table holds
-m + sign(m) 2^52 (magnitude in [2^52, 2^53], integers exactly representable): floor of it is
-the value itself and takes the C floor's fast path (|x| >= 2^52; ~4 instructions against ~15
-below 2^52, gcc's inline SSE2 floor), and m = floor(s) - copysign(2^52, floor(s)) is exact
-(same-binade difference). The coefficients are bit for bit those of the interpolant version
-(m = +-0 both give +0, as the interpolant's 0 + 1 m did).
+exactly as an integer m with a power-of-two scale per output column (c = m 2^e, |m| <= 2^51;
+the stored value is c rounded to 2^-51 of the column's largest magnitude; one scale for an
+output's deg + 1 columns would save deg multiplications an output, but the higher
+coefficients of small cells then lose the precision that the second derivative needs), and
+the table holds
+m + 1.5 2^52 (in [2^52, 2^53], integers exactly representable): floor of it is the value
+itself and takes the C floor's fast path (|x| >= 2^52; ~4 instructions against ~15 below
+2^52, gcc's inline SSE2 floor), and m = floor(s) - 1.5 2^52 is exact (Sterbenz: both in
+[2^52, 2^53]). Until 2026-12-15 the offset was sign(m) 2^52 with |m| <= 2^52, decoded with a
+copysign: one operation more a value (60 a strip), for one bit of the coefficients that the
+spline's own error (~1e-6 relative) does not need.
 
 Cost in the generated C (-O2, callgrind, the 40-strip nonlinear FMU's C driver, 60 s at
 0.05 s, 50 wave components; each strip evaluation fetches a 56-value section row and a
@@ -76,9 +80,9 @@ import scipy.interpolate
 from seakeep_model.errors import SeakeepError
 
 _UNIFORM_RTOL = 1e-9      # grid spacings equal to this (relative) count as a uniform grid
-_INT_BITS = 52            # integers |m| <= 2^52: exact in a double, and so is floor(m)
+_INT_BITS = 51            # integers |m| <= 2^51, stored m + _OFFSET in [2^52, 2^53]
 _BLOCK_VALUES = 2048      # at most this many stored values per block (_row_fetch)
-_OFFSET = 2.0**52         # stored m + sign(m) 2^52: |.| in [2^52, 2^53], exact (spacing 1)
+_OFFSET = 1.5 * 2.0**52   # stored m + 1.5 2^52: in [2^52, 2^53], exact (spacing 1)
 
 
 def _encode(columns: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -120,12 +124,10 @@ def _row_fetch(name: str, stored: np.ndarray) -> Callable[[ca.SX], ca.SX]:
 
 
 def _decode(stored: ca.SX) -> ca.SX:
-    """The integer m from the stored m + sign(m) 2^52, with a structurally zero derivative
-    (floor; copysign's derivative in its second argument is 0). Exact: floor of a double of
-    magnitude >= 2^52 is the double itself (and the fast path of the C floor), and the
-    difference of two doubles in [2^52, 2^53] is exact."""
-    whole = ca.floor(stored)
-    return whole - ca.copysign(_OFFSET, whole)
+    """The integer m from the stored m + 1.5 2^52, with a structurally zero derivative
+    (floor). Exact: floor of a double of magnitude >= 2^52 is the double itself (and the fast
+    path of the C floor), and the difference of two doubles in [2^52, 2^53] is exact."""
+    return ca.floor(stored) - _OFFSET
 
 
 def _grid(grid, name: str) -> np.ndarray:
@@ -170,7 +172,7 @@ def _lookup(name: str, g: np.ndarray, c: np.ndarray, station_input: bool) -> ca.
                  np.broadcast_to((1.0 / width)[None, :, None], (n_st, n_cells, 1))]
     rows = np.concatenate(cols, axis=2).reshape(n_st * n_cells, -1)
     ints, scale = _encode(rows)
-    fetch = _row_fetch(f"{name}_cells", ints + np.copysign(_OFFSET, ints))
+    fetch = _row_fetch(f"{name}_cells", ints + _OFFSET)
     x = ca.SX.sym("x")
     xc = ca.fmin(ca.fmax(x, float(g[0])), float(g[-1]))
     if uniform:
@@ -217,7 +219,7 @@ def station_cubic_splines(name: str, grid, values) -> ca.Function:
 
     For a per-station model function written once and called for every station (one copy of
     its code: the station index is an input, integer-valued, floored and clamped to 0..S-1,
-    zero derivative). Coefficients are stored to 2^-52 of each column's largest magnitude
+    zero derivative). Coefficients are stored to 2^-51 of each column's largest magnitude
     over all stations."""
     g = _grid(grid, name)
     v = np.asarray(values, dtype=float)
