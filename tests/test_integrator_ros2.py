@@ -116,7 +116,8 @@ def test_c_step_equals_the_python_step_and_l_stability_in_c(harness):
     y_c, st = harness(0, 0, 20, 0.01, 200)
     y_py = python_ros2(0.01)
     assert np.max(np.abs(y_c - y_py)) < 1e-13
-    assert st == {"steps": 200, "rhs": 400, "jac": 10, "lu": 10, "starts": 0}   # 2 rhs/step, W every 20
+    # 2 right-hand sides a step, W every 20 steps
+    assert st == {"steps": 200, "rhs": 400, "jac": 10, "lu": 10, "starts": 0}
     y_c, _ = harness(0, 1, 20, 0.01, 200)       # W = 0
     assert np.max(np.abs(y_c - python_ros2(0.01, "zero"))) < 1e-13
     y_c, _ = harness(0, 0, 20, 0.01, 200, 0, 0, ROS2_GAMMA_VERWER)

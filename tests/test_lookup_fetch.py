@@ -52,6 +52,27 @@ def test_every_row_comes_back_bit_for_bit_across_the_blocks():
     assert np.array_equal(ends, vals[[0, -1]])
 
 
+def test_a_block_of_one_value_is_a_constant_row_not_a_filled_block():
+    """A block whose stored values are all equal (a dry block of the section tables: all
+    coefficients zero) is emitted by CasADi's C as a fill of the whole block into the work
+    vector at every call (the 40-strip benchmark: ~200 instructions a strip evaluation more);
+    such a block is a constant row instead. Rows still come back exactly (zeros as +0), and
+    the generated C fills no block of 64 cells x 20 values."""
+    rng = np.random.default_rng(5)
+    n_cells = 300
+    vals = _integer_columns(n_cells, rng)
+    vals[64:128] = 0.0                                     # block 1: one stored value
+    vals[70, 3] = -0.0
+    grid = np.linspace(0.0, 30.0, n_cells + 1)
+    f = piecewise_polynomial("pz", grid, vals[None, :, :])
+    got = np.array(f.map(n_cells)(0.5 * (grid[1:] + grid[:-1]))).T
+    assert np.array_equal(got, vals + 0.0) and not np.any(np.signbit(got[vals == 0.0]))
+    gen = ca.CodeGenerator("pz.c")
+    gen.add(f)
+    code = gen.dump()
+    assert not re.search(r"casadi_fill\(w\d*, 1280,", code)
+
+
 def test_fetch_is_a_constant_for_differentiation():
     """The fetched coefficients have a structurally zero derivative (the Jacobian of the
     piecewise-constant table is empty, not NaN), and the generated C of a cubic lookup's

@@ -109,9 +109,14 @@ def _row_fetch(name: str, stored: np.ndarray) -> Callable[[ca.SX], ca.SX]:
     for b in range(n_blocks):
         part = stored[b * rows_per_block:(b + 1) * rows_per_block]
         k = ca.MX.sym("k")
-        table = ca.MX(ca.DM(np.ascontiguousarray(part.T)))
-        local = k - float(b * rows_per_block) if b else k
-        blocks.append(ca.Function(f"{name}_{b}", [k], [table[:, local]], ["k"], ["row"],
+        if np.all(part == part.flat[0]):
+            # one value throughout (a dry block: all zeros): CasADi's C would fill the whole
+            # block into the work vector at each call; its row is that value
+            row = ca.MX(ca.DM(np.full((n_cols, 1), part.flat[0])))
+        else:
+            table = ca.MX(ca.DM(np.ascontiguousarray(part.T)))
+            row = table[:, k - float(b * rows_per_block) if b else k]
+        blocks.append(ca.Function(f"{name}_{b}", [k], [row], ["k"], ["row"],
                                   {"is_diff_in": [False]}))
     if n_blocks == 1:
         table = blocks[0]

@@ -49,10 +49,13 @@ series, instead of differentiating the series through the moment tables: the Smi
 are built on placeholders of G, as on those of the frozen factors. The tables satisfy the
 identity to their spline error (the rates equal central differences in time to 1e-6,
 tests/test_nonlinear_station.py); the ODE is the model with this rate, and its Jacobian
-stays the exact derivative of it. ~190 operations a strip fewer (11 %).
-Cost: ~1 550 SX operations a strip with 5 sea bases (calm-variant strip; ~3 700 machine
-instructions with the two table lookups and 10 exp; the unrolled form was ~4 240 operations
-a station).
+stays the exact derivative of it. ~190 operations a strip fewer (11 %). The section's
+quantities (the table values at h) are likewise built on a placeholder of the immersion h:
+their rates and their partials in (Z, cos, sin) follow by the chain rule through h, so each
+derivative passes the splines once instead of once a direction (~90 operations fewer).
+Cost: ~1 400 SX operations a strip with 5 sea bases (calm-variant strip; ~3 100 machine
+instructions, with the two table lookups and 10 exp; the unrolled form was ~4 240
+operations a station).
 """
 
 from __future__ import annotations
@@ -188,7 +191,11 @@ def station_function(f_section: ca.Function, f_am: ca.Function, *, n_higher: int
     h0 = (zz + (zeta_at(xi * c) + sea_zeta(xi * c)) - xi * s) / c
     xe = xi * c - h0 * s
     zeta_reg = zeta_at(xe)
-    h = (zz + (zeta_reg + sea_zeta(xe)) - xi * s) / c
+    h_expr = (zz + (zeta_reg + sea_zeta(xe)) - xi * s) / c
+    # the section's quantities are functions of h alone: built on a placeholder of h (its
+    # rate and its partials in Z, c, s joined by the chain rule; substituted at the end), so
+    # that each derivative goes through the section's splines once
+    h = ca.SX.sym("h")
     sec = f_section(i, a_full, h)
     qv, area, width = sec[0], sec[1], sec[2]
     geo_hi = [sec[3][j] for j in range(n_higher)]
@@ -217,8 +224,8 @@ def station_function(f_section: ca.Function, f_am: ca.Function, *, n_higher: int
     if n_basis:
         pos += [sea["zeta"][0], sea["slope"], *sea["vz"], *sea["vx"]]
         posd += [sea["zeta_rate"], sea["slope_rate"], *sea["vz_rate"], *sea["vx_rate"]]
-    pos_v, posd_v = ca.vertcat(*pos), ca.vertcat(*posd)
-    hdot = ca.jtimes(h, pos_v, posd_v)
+    hdot = ca.jtimes(h_expr, ca.vertcat(*pos), ca.vertcat(*posd))
+    pos_v, posd_v = ca.vertcat(*pos, h), ca.vertcat(*posd, hdot)
 
     def wave_k(kk, m):
         """(decay e^{-k r0}, G, Smith factor) of the section for wave number kk, slot m of
@@ -263,18 +270,21 @@ def station_function(f_section: ca.Function, f_am: ca.Function, *, n_higher: int
     # partials w.r.t. (Z, theta) of the quantities the outer model differentiates
     quantities = ca.vertcat(ca.substitute(t_fluid, g_all, ca.vertcat(*g_values)), i_t, area,
                             first) if energy_form else ca.vertcat(i_t, area, first)
-    jac = ca.jacobian(quantities, ca.vertcat(zz, c, s))
+    zcs = ca.vertcat(zz, c, s)
+    jac = ca.jacobian(quantities, zcs) + ca.mtimes(ca.jacobian(quantities, h),
+                                                    ca.jacobian(h_expr, zcs))
     jac_c = jac[:, 1] + ca.mtimes(ca.jacobian(quantities, frozen_all), frozen_call[n_k:])
     d_th = jac_c * (-s) + jac[:, 2] * c
     partials = [v for j in range(quantities.numel()) for v in (jac[j, 0], d_th[j])]
     if not energy_form:
         partials = [ca.SX(0.0), ca.SX(0.0)] + partials
     # d b / d h, the waterline width's rate with immersion (the forefoot's flat-plate
-    # pressure): b depends on Z through h only (chain rule, exact)
-    db_dh = ca.jtimes(width, zz, 1.0) / ca.jtimes(h, zz, 1.0)
+    # pressure)
+    db_dh = ca.jacobian(width, h)
     outs = ca.substitute([qz, qt, mprime, t_fluid, i_t, area, first, h, width, db_dh, f_b,
                           f_fk, f_m, w_rel, hdot, vdot, *partials], [frozen_all, g_all],
                          [frozen_call[:n_k], ca.vertcat(*g_values)])
+    outs = ca.substitute(outs, [h], [h_expr])
     return ca.Function("nl_station" + suffix, [i, cst, glob, kap, bet, sea_v, kb],
                        [ca.vertcat(*outs)],
                        ["i", "cst", "glob", "kap", "bet", "sea", "kb"], ["r"], {"cse": True})
