@@ -199,6 +199,23 @@ def event_functions(model) -> list:
     return funcs
 
 
+def events_y_function(model):
+    """skm_events_y(y) -> the rows of skm_events then those of skm_events_gated, from the
+    outputs y (the same expressions of the same outputs; sk_model.events_y), for the out_ode
+    models, whose Co-Simulation samples the events from the outputs it computes at the
+    communication point anyway; None without event flags or out_ode."""
+    from seakeep_model.motion.nonlinear.events import peak_quantity
+
+    flags, ungated, gated = event_rows(model)
+    if not flags or not has_out_ode(model):
+        return None
+    idx = {v.name: k for k, v in enumerate(model.outputs)}
+    y = ca.SX.sym("y", len(model.outputs))
+    rows = [y[idx[n]] for n in flags] + [peak_quantity(r, y[idx[r.source]], model.info)
+                                         for r in ungated + gated]
+    return ca.Function(PREFIX + "events_y", [y], [ca.densify(ca.vertcat(*rows))], ["y"], ["r"])
+
+
 def has_out_ode(model) -> bool:
     """Whether the FMU of `model` gets skm_out_ode (`out_ode_function`): the ROS2 and LAM3
     models (their step's first evaluation is at the communication point)."""
@@ -261,6 +278,8 @@ def generate_casadi(model, directory: Path) -> None:
         gen.add(w)
     for w in event_functions(model):
         gen.add(w)
+    if events_y_function(model) is not None:
+        gen.add(events_y_function(model))
     if has_out_ode(model):
         gen.add(out_ode_function(model))
     if has_out_ode_zero(model):
@@ -337,6 +356,8 @@ def generate_model_data(model, table: VariableTable, model_name: str, token: str
     out_ode_zero = (f"{{{PREFIX}out_ode_zero, {PREFIX}out_ode_zero_work, out_ode_zero_sp}}"
                     if zero else "{0, 0, 0}")
     zero_input = table.by_name(zero.input).offset if zero else -1
+    events_y = (f"{{{PREFIX}events_y, {PREFIX}events_y_work, events_y_sp}}"
+                if events_y_function(model) is not None else "{0, 0, 0}")
     excs = ", ".join(str(o) for o in table.excitation_offsets)
     lines.append(f"""
 const sk_model SK_MODEL = {{
@@ -358,7 +379,8 @@ const sk_model SK_MODEL = {{
     .out_ode = {out_ode},
     .w_max_age = {model_w_max_age(model)},
     .out_ode_zero = {out_ode_zero},
-    .zero_input = {zero_input}
+    .zero_input = {zero_input},
+    .events_y = {events_y}
 }};
 """)
     if provides_derivatives(model):
@@ -388,7 +410,8 @@ def _event_arrays(model, table: VariableTable) -> list[str]:
              _array("EV_PEAK_GATE", [flags.index(r.gate) if r.gate else -1 for r in peaks],
                     "int"),
              _array("EV_PEAK_ROW", [rows[r.name] for r in peaks], "int")]
-    for name in ("events", "events_gated")[:1 + bool(gated)]:
+    names = ("events", "events_gated")[:1 + bool(gated)]
+    for name in names + (("events_y",) if has_out_ode(model) else ()):
         lines.append(f"static const long long *{name}_sp(long long i) "
                      f"{{ return {PREFIX}{name}_sparsity_out(i); }}")
     return lines

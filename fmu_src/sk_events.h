@@ -4,8 +4,9 @@
  * The runtime samples the flags, and the quantities whose peaks it keeps, with the small
  * generated function events(x, u, p) (only those rows of the model's outputs: a few hundred
  * operations, not the full output function), at every accepted internal substep in
- * Co-Simulation and at every completed integrator step and event update in Model Exchange,
- * plus once at the end of initialisation.  At each sample:
+ * Co-Simulation (the last one of a communication step from the outputs there, with
+ * events_y, when the model has out_ode) and at every completed integrator step and event
+ * update in Model Exchange, plus once at the end of initialisation.  At each sample:
  *   event.<name>.count += 1   if the flag is 1 and was 0 at the previous sample;
  *   peak = max(peak, q)       for each peak quantity q (gated ones only while their flag is
  *                             1; they come from events_gated, evaluated only then).
@@ -25,6 +26,12 @@
  * counting edges. Returns 0, nonzero if a generated function failed (nothing changed then).
  * A model without flags: nothing, 0. */
 int sk_events_sample(sk_instance *s, int first);
+
+/* The same sample from the outputs y at the current time, x, u, p (sk_model.events_y: the
+ * out_ode models' Co-Simulation, at a communication point, where y was just computed; the
+ * same numbers as sk_events_sample there, without evaluating events). Not the first sample.
+ * Returns 0, nonzero if events_y is missing or failed. */
+int sk_events_sample_y(sk_instance *s, const double *y);
 
 /* Model Exchange: sample at the current time, x, u, p (fmiCompletedIntegratorStep, the event
  * update); fills the internal inputs first (defined in sk_instance.c). SK_OK or SK_ERROR. */

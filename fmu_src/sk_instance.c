@@ -149,7 +149,7 @@ sk_instance *sk_new(const sk_model *m, const char *name, int is_cs, sk_log_fn lo
 {
     sk_instance *s = calloc(1, sizeof *s);
     long long na = 0, nr = 0, ni = 0, nw = 0, a, r, i, w;
-    const sk_function *fns[7];
+    const sk_function *fns[8];
     int k;
     size_t nx = (size_t)(m->nx > 0 ? m->nx : 1);
     if (!s) return NULL;
@@ -168,7 +168,8 @@ sk_instance *sk_new(const sk_model *m, const char *name, int is_cs, sk_log_fn lo
     fns[3] = &m->events; fns[4] = &m->events_gated;    /* event counters: {0} when none */
     fns[5] = &m->out_ode;                              /* ROS2, LAM3: {0} when none */
     fns[6] = &m->out_ode_zero;                         /* {0} when none */
-    for (k = 0; k < 7; k++) {
+    fns[7] = &m->events_y;                             /* {0} when none */
+    for (k = 0; k < 8; k++) {
         if (!fns[k]->work) continue;
         a = r = i = w = 0;
         fns[k]->work(&a, &r, &i, &w);
@@ -658,8 +659,12 @@ static int advance(sk_instance *s, double ti, double sub, double tend)
         te = ts[1];
     }
     if (!rc) s->dirty = 1;   /* the state moved: the outputs and derivatives are stale */
-    if (!rc && s->m->nev_flags > 0)     /* an accepted substep: sample the event flags */
-        if (sample_events(s, te, 0) != SK_OK) return -1;
+    if (!rc && s->m->nev_flags > 0) {   /* an accepted substep: sample the event flags */
+        if (te == s->step_end && s->m->events_y.eval)
+            s->events_pending = 1;      /* from the outputs there (sk_do_step) */
+        else if (sample_events(s, te, 0) != SK_OK)
+            return -1;
+    }
     return rc;
 }
 
@@ -725,6 +730,8 @@ int sk_do_step(sk_instance *s, double t, double h)
     memcpy(x0, s->v + OFF_X(m), (size_t)m->nx * sizeof(double));
     sk_events_save(s, ev0);
     tt = s->time;
+    s->step_end = tt + h;
+    s->events_pending = 0;
     for (i = 0; i < n; i++) {
         double ti = tt + (double)i * sub, failed_at = ti, smallest = sub;
         double tend = i + 1 == n ? tt + h : tt + (double)(i + 1) * sub;
@@ -745,7 +752,14 @@ int sk_do_step(sk_instance *s, double t, double h)
     }
     s->time = tt + h;
     s->dirty = 1;
-    return update_outputs(s);
+    rc = update_outputs(s);
+    if (rc == SK_OK && s->events_pending) {
+        /* the last substep's sample: the outputs at its end, just computed (events_y) */
+        s->events_pending = 0;
+        if (sk_events_sample_y(s, s->v + OFF_Y(m)))
+            return error(s, "event evaluation failed at t = %g s", s->time);
+    }
+    return rc;
 }
 
 void sk_log_statistics(sk_instance *s)
@@ -754,9 +768,10 @@ void sk_log_statistics(sk_instance *s)
     sk_log(s, SK_OK, "logAll", "integrator %s: %ld steps, %ld right-hand sides, %ld Jacobians, "
            "%ld factorisations, %ld wave fills, %ld ROS2 starts of LAM3; model evaluations: "
            "%ld out_ode (%ld of them its variant for a zero input), %ld ode, %ld out, %ld "
-           "first stages from the out_ode cache",
+           "first stages from the out_ode cache; %ld event samples, %ld from the outputs",
            integrator_name(s->m), q->n_steps, q->n_rhs, q->n_jac, q->n_lu, s->n_fill,
-           q->n_start, s->n_out_ode, s->n_out_ode_zero, s->n_ode, s->n_out, s->n_cached_stage);
+           q->n_start, s->n_out_ode, s->n_out_ode_zero, s->n_ode, s->n_out, s->n_cached_stage,
+           s->n_ev_samples, s->n_ev_from_y);
 }
 
 /* ---- state save / restore ------------------------------------------------------------- */

@@ -50,6 +50,11 @@ typedef struct sk_instance {
     /* statistics: model evaluations by the runtime and the integrator callbacks (ode, out,
      * out_ode: sk_model.h), and ROS2 first stages that took xdot from the out_ode cache */
     long n_ode, n_out, n_out_ode, n_out_ode_zero, n_cached_stage;
+    long n_ev_samples, n_ev_from_y;   /* event samples (sk_events.h), of them from y */
+    /* sk_do_step: the communication step's end, and whether its last substep's event sample
+     * waits for the outputs there (sk_model.events_y) */
+    double step_end;
+    int events_pending;
     sk_sea sea;
 
     /* CasADi work memory (sized for the largest of ode, jac_x, out) */

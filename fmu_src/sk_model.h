@@ -116,6 +116,11 @@ typedef struct {
      * none. */
     sk_function out_ode_zero;
     int zero_input;
+    /* events_y(y) -> the rows of events then those of events_gated, from the outputs y
+     * (codegen.py; the same expressions of the same outputs): the out_ode models' Co-
+     * Simulation samples the events at a communication point from the outputs it computes
+     * there anyway, instead of evaluating events; {0, 0, 0}: none. */
+    sk_function events_y;
 } sk_model;
 
 enum { SK_INT_SDIRK2 = 0, SK_INT_ROS2 = 1, SK_INT_LAM3 = 2 };

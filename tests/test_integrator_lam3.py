@@ -225,6 +225,8 @@ def _run_fmu(path: str, change_at: float | None = None, amp: float = 1.0,
         r"(\d+) (steps|right-hand sides|Jacobians|factorisations|wave fills|ROS2 starts|"
         r"out_ode|ode|out|of them)\b", stats[0])}
     counts["name"] = stats[0].split()[1].rstrip(":")
+    samples = re.search(r"(\d+) event samples, (\d+) from the outputs", stats[0])
+    counts["event samples"], counts["from outputs"] = map(int, samples.groups())
     return {k: np.array(v) for k, v in out.items()}, counts
 
 
@@ -247,6 +249,8 @@ def test_nonlinear_fmu_one_evaluation_a_step_equals_python(nonlinear):
     assert st["steps"] == n and st["right-hand sides"] == n + 2 and st["ROS2 starts"] == 2
     assert st["Jacobians"] == -(-n // model_w_max_age(model))
     assert st["out_ode"] <= n + 3 and st["ode"] == 2 and st["wave fills"] <= n + 3, st
+    # the event counters: the initialisation sample, then one a step from its outputs
+    assert st["event samples"] == n + 1 and st["from outputs"] == n
     ds = simulate(model, T_SIM, DT, inputs=WAVE, speed=SPEED)
     assert ds.attrs["method"] == "lam3"
     heave = ds["motion.heave"].values
