@@ -14,17 +14,20 @@ at h: it reproduces the Radau errors of ROS2 at h to 1 %) or Radau at rtol 1e-10
 relative to the largest |value| of each (this hull's roll stays 0: its cog is in the
 waterline).
 
-Measured (2026-12-15), max error / max |value|, heave and pitch, reference ROS2 at h / 10:
+Measured (2026-12-15, after the strip's G-rate identity), max error / max |value|, heave and
+pitch, reference ROS2 at h / 10:
                        regular 1 m        regular 2.5 m      sea Hs 4 m (100 s)
     sdirk2             5.23e-4  4.44e-4   5.43e-4  4.53e-4   1.79e-4  2.60e-4
-    ros2 w_max_age 100 5.04e-4  4.11e-4   6.77e-4  5.71e-4   2.12e-4  2.65e-4
-    lam3 w_max_age 20  8.61e-5  8.35e-5   1.13e-4  1.23e-4   7.50e-5  6.95e-5
-    lam3 w_max_age 100 8.71e-5  7.90e-5   1.12e-4  1.13e-4   8.09e-5  7.05e-5
-    lam3 w_max_age 400 8.69e-5  8.50e-5   1.09e-4  1.43e-4   7.55e-5  6.67e-5
-    lam3 never again   8.69e-5  8.50e-5   1.09e-4  1.31e-4   7.82e-5  7.06e-5
+    ros2 w_max_age 100 5.05e-4  4.11e-4   6.76e-4  5.73e-4   2.12e-4  2.64e-4
+    lam3 w_max_age 20  8.60e-5  8.36e-5   1.13e-4  1.26e-4   7.46e-5  7.03e-5
+    lam3 w_max_age 100 8.70e-5  7.91e-5   1.11e-4  1.15e-4   8.04e-5  7.13e-5
+    lam3 w_max_age 400 8.67e-5  8.51e-5   1.11e-4  1.45e-4   7.51e-5  6.75e-5
+    lam3 w_max_age 1600 and never again (these runs are <= 2000 steps)
+                       8.67e-5  8.51e-5   1.08e-4  1.34e-4   7.77e-5  7.14e-5
 (Radau, the previous session: ROS2 w_max_age 100 5.10e-4 4.15e-4 / 6.81e-4 5.75e-4.)
 LAM3 (order 3) is 4-6 times more accurate than ROS2 with half the evaluations; its W's age
-moves its error by < 30 %, so the nonlinear model keeps W 400 steps (model.info["w_max_age"]).
+moves its error by < 30 %, so the nonlinear model keeps W 1600 steps (model.info["w_max_age"];
+400 until 2026-12-15).
 The bow-emergence case was tried first with BDF2 in the same one-evaluation form (7.7e-3)
 and the trapezoidal rule with the same extrapolation (1.1e-3): hence Adams-Moulton 3.
 
@@ -44,7 +47,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 RUNS = (("sdirk2", None), ("ros2", 100), ("lam3", 20), ("lam3", 100), ("lam3", 400),
-        ("lam3", 10**9))
+        ("lam3", 1600), ("lam3", 10**9))
 DT = 0.05
 
 

@@ -690,11 +690,13 @@ def _build(hull, opt: NonlinearOptions, regular_wave: bool) -> NonlinearModel:
         # the keel 15 m out of the water) and costly to evaluate: LAM3, the linearly
         # implicit Adams-Moulton 3, ONE evaluation a step (fmu_src/sk_integrator.h,
         # timedomain.py; ROS2 when it has no history), its W (the exact Jacobian, ~8 out_ode
-        # evaluations) kept 400 steps (20 s at 0.05 s): bench/nonlinear_integrators.py
+        # evaluations) kept 1600 steps (80 s at 0.05 s; 400 until 2026-12-15, the Jacobian
+        # was then 2.6 % of the 40-strip benchmark's time): bench/nonlinear_integrators.py
         # measured errors 6 x below ROS2's (order 3 for any W), ~1e-4 of the motion at
-        # 0.05 s, the same within 10 % for W ages 20 to 1600 steps
+        # 0.05 s, the same within 10 % for W ages 20 to 1600 steps (h lambda <= 0.18 here:
+        # W only widens a stability region the model does not need)
         "integrator": "lam3",
-        "w_max_age": 400,
+        "w_max_age": 1600,
         "database": hull.name,
         "source": getattr(hull, "source", ""),
         "points": {},
