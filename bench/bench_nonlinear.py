@@ -48,10 +48,10 @@ COMPONENTS = 50
 
 def compile_driver(model, directory: Path) -> Path:
     """The C driver linked with the FMU's generated and hand-written sources (FMI 2 adapter),
-    compiled as the FMU's binary is (build_fmu.build: -O1 for generated files over
-    LARGE_SOURCE bytes, -O2 otherwise; two at a time): the same code without building the
-    archive first (one compile of the large generated file instead of two)."""
-    from build_fmu.build import LARGE_SOURCE, generate_sources
+    compiled as the FMU's binary is (build_fmu.build.optimisation_flags; two at a time): the
+    same code without building the archive first (one compile of the large generated file
+    instead of two)."""
+    from build_fmu.build import generate_sources, optimisation_flags
 
     _, sources, defines, _ = generate_sources(model, directory, 2, "bench", STEP)
     sources = [f for f in sources if f != "fmi3.c"]
@@ -59,10 +59,10 @@ def compile_driver(model, directory: Path) -> Path:
     jobs, objects = [], []
     files = [(ROOT / "fmu_src" / "driver" / "sk_driver.c")] + [directory / f for f in sources]
     for src in sorted(files, key=lambda f: -f.stat().st_size):
-        opt = "-O1" if src.stat().st_size > LARGE_SOURCE else "-O2"
         obj = directory / (src.name + ".o")
         objects.append(str(obj))
-        jobs.append(subprocess.Popen(["cc", opt, *flags, "-c", str(src), "-o", str(obj)]))
+        jobs.append(subprocess.Popen(["cc", *optimisation_flags(src, "cc"), *flags, "-c",
+                                      str(src), "-o", str(obj)]))
         if len(jobs) >= 2:
             if jobs.pop(0).wait():
                 raise RuntimeError(f"compiling for the driver failed ({src.name})")

@@ -9,6 +9,7 @@ written beside the .fmu as <name>_OspModelDescription.xml, where libcosim looks 
 
 from __future__ import annotations
 
+import functools
 import html
 import json
 import math
@@ -164,6 +165,28 @@ naming the variable.</p>
 # MB for 40 strips, at -O2 17 s to compile (12 s at -O1) and 6 % faster; only an unrolled
 # model of ~30 MB (1e5 straight-line instructions a function) needs -O1
 LARGE_SOURCE = 16_000_000
+GENERATED_SOURCE = "skm_casadi.c"   # CasADi's code (generate_casadi)
+
+
+@functools.cache
+def _is_gcc(cc: str) -> bool:
+    """Whether the C compiler `cc` is GCC (its own options in optimisation_flags)."""
+    out = subprocess.run([cc, "-v"], capture_output=True, text=True)
+    return "gcc version" in (out.stdout + out.stderr)
+
+
+def optimisation_flags(src: Path, cc: str) -> list[str]:
+    """The optimisation options of one source file of the FMU: -O2, or -O1 for generated
+    files over LARGE_SOURCE bytes; CasADi's code with GCC also -fvect-cost-model=dynamic:
+    its casadi_copy loops (the nonlinear strip's table rows, ~170 instructions each for 56
+    values) are then vectorised behind an overlap check, which -O2's "very cheap" model
+    declines (40-strip nonlinear benchmark: 4.3 % fewer instructions, ~3 % faster; the same
+    values, since no floating-point operation is reordered; 26 s instead of 19 s to
+    compile)."""
+    opt = ["-O1" if src.stat().st_size > LARGE_SOURCE else "-O2"]
+    if src.name == GENERATED_SOURCE and _is_gcc(cc):
+        opt.append("-fvect-cost-model=dynamic")
+    return opt
 
 
 def stability_check(model) -> list[tuple[float, float]]:
@@ -195,9 +218,9 @@ def stability_check(model) -> list[tuple[float, float]]:
 def compile_shared(build: Path, sources: list[str], output: Path, defines: list[str],
                    extra_flags: tuple[str, ...] = ()) -> None:
     """Compile `sources` in `build` (cc -O2 -fPIC, two at a time) and link `output`
-    (-shared). Generated files over LARGE_SOURCE bytes (CasADi code with ~1e5 straight-line
-    instructions a function) use -O1, which compiles 3x faster for little run-time loss on
-    straight-line code."""
+    (-shared), with `optimisation_flags`: generated files over LARGE_SOURCE bytes (CasADi
+    code with ~1e5 straight-line instructions a function) use -O1, which compiles 3x faster
+    for little run-time loss on straight-line code."""
     cc = shutil.which("cc") or shutil.which("gcc")
     if not cc:
         raise SeakeepError("no C compiler found (cc/gcc): install one to build FMUs")
@@ -205,9 +228,9 @@ def compile_shared(build: Path, sources: list[str], output: Path, defines: list[
             *[f"-D{d}" for d in defines], "-I", str(build)]
     jobs = []
     for src in sorted(sources, key=lambda f: -(build / f).stat().st_size):
-        opt = "-O1" if (build / src).stat().st_size > LARGE_SOURCE else "-O2"
         obj = build / (src + ".o")
-        jobs.append(([*base, opt, "-c", str(build / src), "-o", str(obj)], obj))
+        jobs.append(([*base, *optimisation_flags(build / src, cc), "-c", str(build / src),
+                      "-o", str(obj)], obj))
     objects, running = [], []
     for cmd, obj in jobs:
         running.append((cmd, subprocess.Popen(cmd, stdout=subprocess.PIPE,
@@ -238,13 +261,13 @@ def generate_sources(model, build: Path, fmi_version: int, name: str,
     g = float(getattr(exc, "g", (model.info or {}).get("g", 9.81)))
     depth = float(getattr(exc, "depth", (model.info or {}).get("depth", math.inf)))
     draft = generate_model_data(model, table, name, "TOKEN", depth, g)
-    token = model_token(draft, (build / "skm_casadi.c").read_text())
+    token = model_token(draft, (build / GENERATED_SOURCE).read_text())
     (build / "model_data.c").write_text(generate_model_data(model, table, name, token, depth, g))
     for f in CORE_SOURCES + CORE_HEADERS + (f"fmi{fmi_version}.c",):
         shutil.copy(FMU_SRC / f, build / f)
     for f in FMI_HEADERS[fmi_version]:
         shutil.copy(fmi_headers_dir() / f, build / f)
-    sources = [f"fmi{fmi_version}.c", *CORE_SOURCES, "model_data.c", "skm_casadi.c"]
+    sources = [f"fmi{fmi_version}.c", *CORE_SOURCES, "model_data.c", GENERATED_SOURCE]
     defines = []
     if have_waves():
         for f in WAVES:
