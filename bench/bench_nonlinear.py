@@ -41,7 +41,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 GOAL = 2000.0           # x real time, nonlinear FMU, 40 strips, 50 components, 0.05 s
-REPEATS = 5             # runs of each driver, the best reported (this VM's timings vary ~30 %)
+REPEATS = 9             # runs of each driver, the best reported (this VM's timings vary ~30 %)
 STEP = 0.05
 COMPONENTS = 50
 

@@ -248,6 +248,11 @@ LEWIS = MINIMAL.replace('kind = "wigley"', 'kind = "lewis"\nblock = 0.6\nmidship
     (("waterplane = 0.75", "waterplane = 1.0"), r"waterplane: must be < 1"),
     (("midship = 0.98", ""), r"\[geometry\] midship: missing"),
     (("waterplane = 0.75", "waterplane = 0.75\nlcb = 30.0"), r"lcb: an LCB of .* out of reach"),
+    # fuller than the waterplane allows: the clamped end sections cap the block at 0.745
+    # (it used to be built silently with that block)
+    (("block = 0.6", "block = 0.8"),
+     r"\[geometry\] block 0.8 \(with an LCB of 0 m\) is out of reach: the nearest hull has "
+     r"block 0.745\d*; .*a larger waterplane coefficient"),
 ])
 def test_lewis_validation(edit, pattern):
     assert re.search(pattern, _error(LEWIS.replace(*edit)))

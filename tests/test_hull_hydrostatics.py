@@ -331,14 +331,20 @@ def test_section_curves():
     assert dv == pytest.approx(wig.hydrostatics.waterplane_area, rel=1e-5)
 
 
-@settings(max_examples=8, deadline=None)
-@given(cb=st.floats(0.45, 0.85), cm=st.floats(0.90, 0.995), dw=st.floats(0.03, 0.2),
+@settings(max_examples=20, deadline=None, derandomize=True)
+@given(cp=st.floats(0.5, 0.9), cm=st.floats(0.90, 0.995), dw=st.floats(0.05, 0.2),
        b_over_t=st.floats(1.5, 4.5), lcb=st.floats(-0.02, 0.02))
-def test_random_lewis_hulls_honour_their_coefficients(cb, cm, dw, b_over_t, lcb):
-    """Property: parametric Lewis hulls in the range of merchant ships (waterplane
-    coefficient above the prismatic, as on real hulls) meet C_B, C_M, C_WP and the LCB, and
-    every section suits strip theory (area <= B T, draft T)."""
-    cwp = min(0.95, cb / cm + dw)
+def test_random_lewis_hulls_honour_their_coefficients(cp, cm, dw, b_over_t, lcb):
+    """Property: parametric Lewis hulls in the range of merchant ships (prismatic 0.5-0.9;
+    waterplane coefficient 0.05-0.2 above it, as on real hulls: C_WP ~ 0.18 + 0.86 C_P, i.e.
+    0.06-0.11 above) meet C_B, C_M, C_WP and the LCB, and every section suits strip theory
+    (area <= B T, draft T). Finer waterplanes or fuller area curves (C_P > 0.92, or a
+    waterplane 0.03 above the prismatic with the LCB 2 % L forward) can be out of the
+    family's reach, which is a hull-file error naming the coefficient (test_hull_file.py),
+    no longer a hull with another block. Derandomized: the same 20 hulls every run (1 200
+    random ones of the old, wider range found 4 out of reach; 800 of this range none)."""
+    cb = cp * cm
+    cwp = min(0.95, cp + dw)
     L, B = 100.0, 16.0
     T = B / b_over_t
     text = (f'[ship]\nname = "p"\n[geometry]\nkind = "lewis"\nlength = {L}\nbeam = {B}\n'

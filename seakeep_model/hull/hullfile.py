@@ -220,8 +220,10 @@ def _geometry(geo: Table, base: Path
         try:
             sections = shapes.parametric_lewis_sections(length, beam, draft, moulded, block,
                                                         midship, waterplane, n, lcb=lcb)
-        except ValueError as exc:
-            geo.fail(f"[geometry] lcb: {exc}")
+        except ValueError as exc:   # the messages name the coefficient (block or lcb)
+            msg = str(exc)
+            geo.fail(f"[geometry] {msg}" if msg.startswith(("block", "lcb")) else
+                     f"[geometry] lcb: {msg}")
     return kind, sections, length, beam, draft, moulded
 
 

@@ -31,7 +31,8 @@ and aft bodies different exponents np (same Cp, centroid at the LCB). Each stati
 with beam 2 b(xi), draft T and sigma = S/(2 b T), which tends to Cm np/nw at the ends. Where
 sigma leaves the Lewis range or exceeds 1 (only in the ends) it is clamped, which
 changes the area there, and the prismatic coefficient of the area curve is then corrected
-until the block coefficient is met; the hydrostatics report the achieved coefficients.
+until the block coefficient is met (and the LCB, by the fore/aft exponents); a request
+that the clamped family cannot meet is an error naming the coefficient, not a different hull.
 """
 
 from __future__ import annotations
@@ -227,8 +228,9 @@ def parametric_lewis_sections(length: float, beam: float, draft: float, depth: f
     symmetric (LCF at midship). Clamping sigma in the ends changes their area, so the
     prismatic coefficient fed to the area curve is corrected (Brent's method) until the
     stations, integrated by Simpson's rule as the hydrostatics do, give the block
-    coefficient asked for (when some prismatic in (0.05, 0.995) can), and the LCB fed to
-    it by a secant iteration until the stations' LCB is the one asked for (1e-7 L).
+    coefficient asked for, and the LCB fed to it by a secant iteration until the stations'
+    LCB is the one asked for (1e-7 L). ValueError naming the block or the LCB when no such
+    hull is in the family (`_check_reached`: a waterplane too fine for the fullness).
     """
     xs = np.linspace(-0.5 * length, 0.5 * length, n_stations)
     target = block * length * beam * draft
@@ -274,9 +276,38 @@ def parametric_lewis_sections(length: float, beam: float, draft: float, depth: f
             lcb_in += error / gain
             cp = fit_block(lcb_in, cp, (0.01, 0.03, 0.1, 0.25))
     try:
-        return build(cp, lcb_in)
+        sections = build(cp, lcb_in)
     except ValueError:
-        return build(block / midship, lcb)
+        sections = build(block / midship, lcb)
+    _check_reached(sections, xs, target, lcb, length, beam, draft, block, midship, waterplane)
+    return sections
+
+
+# the parametric hull's block coefficient and LCB must be met to these (the solves above
+# reach 1e-10 on the prismatic and 1e-7 L): otherwise the request is out of the family's reach
+_BLOCK_RTOL, _LCB_TOL = 1e-7, 1e-6
+
+
+def _check_reached(sections, xs: np.ndarray, target: float, lcb: float, length: float,
+                   beam: float, draft: float, block: float, midship: float,
+                   waterplane: float) -> None:
+    """ValueError naming the block coefficient or the LCB when the stations (integrated by
+    Simpson's rule, as the hydrostatics do) miss them: where the Lewis sigma of the ends is
+    clamped (a waterplane too fine for so full an area curve) the clamping takes away area
+    that no prismatic of the area curve gives back, together with an LCB far from midship."""
+    areas = np.array([sec.area for sec in sections])
+    volume = integrate(areas, xs)
+    got_block = volume / (length * beam * draft)
+    got_lcb = integrate(areas * xs, xs) / volume if volume > 0.0 else 0.0
+    hint = (f"with midship {midship:g} and waterplane {waterplane:g} the parametric Lewis "
+            "hull's end sections are clamped to the Lewis-form range; a larger waterplane "
+            "coefficient, a smaller block or an LCB nearer midship is within reach")
+    if abs(got_block - block) > _BLOCK_RTOL * block:
+        raise ValueError(f"block {block:g} (with an LCB of {lcb:g} m) is out of reach: the "
+                         f"nearest hull has block {got_block:.6g}; {hint}")
+    if abs(got_lcb - lcb) > _LCB_TOL * length:
+        raise ValueError(f"lcb {lcb:g} m (with block {block:g}) is out of reach: the nearest "
+                         f"hull has its LCB at {got_lcb:.6g} m; {hint}")
 
 
 def _lewis_stations(xs: np.ndarray, length: float, beam: float, draft: float, depth: float,

@@ -51,8 +51,10 @@ with one slice of the whole table (not kept: the Python cost above), 886 M with 
 (their Switch and the wrapper's second copy of the row cost ~330 a strip evaluation more
 than one slice). With LAM3 (49 441 strip evaluations in the run): 477 M before, 401 M now,
 1 547 fewer a strip evaluation. The trajectories are the same bit for bit (the driver's
-trace hash). What the fetch costs now: ~600 instructions a section row (two copies of the 56
-values, ~7 each, the Switch and three calls) and the decode ~6 a value. The wigley ODE (21
+trace hash). What the fetch costs: ~600 instructions a section row with -O2 (two copies of
+the 56 values, ~3 instructions a value each, the Switch and three calls), ~390 since the
+generated code is compiled with -fvect-cost-model=dynamic (build_fmu.build.
+optimisation_flags: the copies vectorised); the decode ~8 a value. The wigley ODE (21
 stations, 69 lookups) went from ~613k to ~138k instructions per evaluation with the
 interpolant fetch already.
 
