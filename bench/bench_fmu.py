@@ -27,8 +27,9 @@ Also (not with --quick or --no-nonlinear): the nonlinear wigley FMU (large-ampli
 heave-pitch-roll, seakeep_model.motion.nonlinear, 21 stations; built in ~20 s) through the
 same driver in one regular wave (amplitude 2 m, omega 0.6 rad/s, head seas, no irregular
 sea), 300 s at 0.05 s: x real time (goal of the issue: >= 2000 x, stated there for 40 strips
-and 50 components: bench/bench_nonlinear.py). Measured 2026-12-15: 2 853 x and 3 188 x in two
-runs with LAM3 (one evaluation a step; 1 288 x with ROS2, 87.5 x before the strip function).
+and 50 components: bench/bench_nonlinear.py). Measured 2026-12-15: 3 686 x (05:23 UTC; 2 853 x
+and 3 188 x earlier that day, before the strip's G-rate identity, the immersion placeholder
+and the vectorised row copies; 1 288 x with ROS2, 87.5 x before the strip function).
 
     .venv/bin/python bench/bench_fmu.py [--quick] [--duration 10800] [--components 100]
                                         [--model wigley|synthetic] [--no-nonlinear] [--json]

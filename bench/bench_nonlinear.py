@@ -12,20 +12,23 @@ alone; ROS2 fills once a step, SDIRK2 twice). Goal (issue): the nonlinear FMU >=
 time.
 
 quick=True: 11 stations, 60 s of sea (a smoke run). Full: 40 stations, 600 s of sea (the
-build takes ~35 s: one strip function called per station keeps the generated C small).
+build takes ~55 s: one strip function called per station keeps the generated C small).
 
-Measured (2026-12-15, this 2-core machine, best of 5 runs; the VM's speed drifts by up to 40
-% over minutes): 40 strips: nonlinear 1 817 x and 1 856 x real time in two runs (27 us a
-step) and 1 294 x in a third on a slower machine state (the linear FMU 28 800 x, 24 000 x
-and 27 100 x beside them); one station-sea fill 3.2 us (AVX2); heave RMS 0.626 m nonlinear,
-0.628 m linear. Goal 2000 x: not met. Callgrind (stable): 303k instructions a step (the 600
-s run, 3.64e9 in all). History: 27 x (1.85 ms a step) with the unrolled 30 MB model and
-SDIRK2 (7.8 evaluations a step, ~15 min to compile); 510-633 x with the strip written once
-(station.py) and ROS2 (2 evaluations, 889k instructions a step); now LAM3 (one evaluation a
-step, the one that gives the outputs), the AVX2 station sums (7.5 -> 3.2 us), the table rows
-fetched by parametric slices instead of an interpolant (~1 500 instructions a strip less),
-the frozen Smith factors' rate without a derivative call, W kept 400 steps, the
-wave.amplitude = 0 variant (11 % fewer operations a strip) and the generated C at -O2.
+Measured (2026-12-15 05:23 and 05:30 UTC, this 2-core machine, best of 9 runs; the VM's
+speed drifts by up to 40 % over minutes): 40 strips: nonlinear 2 302 x and 2 315 x real time
+in two runs (21.6 us a step; the linear FMU 28 700 x and 29 400 x beside them); one
+station-sea fill 4.8 us in those runs (3.2 us in a faster machine state); heave RMS 0.626 m
+nonlinear, 0.628 m linear. Goal 2000 x: met. Callgrind (stable): 239k instructions a step
+(the 600 s run, 2.87e9 in all). History: 27 x (1.85 ms a step) with the unrolled 30 MB model
+and SDIRK2 (7.8 evaluations a step, ~15 min to compile); 510-633 x with the strip written
+once (station.py) and ROS2 (2 evaluations, 889k instructions a step); 1 294-1 856 x (303k)
+with LAM3 (one evaluation a step, the one that gives the outputs), the AVX2 station sums
+(7.5 -> 3.2 us), the table rows fetched by parametric slices instead of an interpolant, the
+frozen Smith factors' rate without a derivative call, the wave.amplitude = 0 variant and
+the generated C at -O2; now (239k) the orbital velocity's rate from dG/dh = b e^{k'h}, the
+strip on a placeholder of the immersion, the events sampled from the outputs, the row
+copies vectorised (-fvect-cost-model=dynamic), the table decode without copysign and W
+kept 1 600 steps.
 
     .venv/bin/python bench/bench_nonlinear.py [--quick] [--json]
 """
