@@ -180,6 +180,7 @@ from seakeep_model.motion.nonlinear.propulsion import (
 from seakeep_model.motion.nonlinear.station import (
     OUT_NAMES,
     call_station,
+    clamp,
     station_constants,
     station_function,
 )
@@ -249,10 +250,6 @@ class NonlinearModel:
     station: ca.Function | None = None
     station_constants: np.ndarray | None = None
     info: dict = field(default_factory=dict)
-
-
-def _clamp(v, lo: float, hi: float):
-    return ca.fmin(ca.fmax(v, lo), hi)
 
 
 def _pair_sum(terms: list):
@@ -468,15 +465,15 @@ def _build(hull, opt: NonlinearOptions, regular_wave: bool) -> NonlinearModel:
     k = om**2 / g
     kc = k * ca.cos(mu)
     omega_e = om - kc * speed
-    w_rep = ca.if_else(om > 0, _clamp(ca.fabs(omega_e), w_lo, w_hi),
-                       _clamp(pi["model.hydro.omega_ref"], w_lo, w_hi))
+    w_rep = ca.if_else(om > 0, clamp(ca.fabs(omega_e), w_lo, w_hi),
+                       clamp(pi["model.hydro.omega_ref"], w_lo, w_hi))
     if n_basis:   # the energy-weighted mean |w_e| of the sea's components and the wave (a
         # wave of amplitude 0 but omega > 0 keeps a tiny weight: |w_e| as without the sea)
         e_sea, e_om = ui["wave.station.energy"], ui["wave.station.energy_omega"]
         a2 = ca.if_else(om > 0, ca.fmax(amp**2, 1e-200), 0.0)
         w_mix = (e_om + a2 * ca.fabs(omega_e)) / ca.fmax(e_sea + a2, 1e-300)
-        w_rep = ca.if_else(e_sea + a2 > 0, _clamp(w_mix, w_lo, w_hi),
-                           _clamp(pi["model.hydro.omega_ref"], w_lo, w_hi))
+        w_rep = ca.if_else(e_sea + a2 > 0, clamp(w_mix, w_lo, w_hi),
+                           clamp(pi["model.hydro.omega_ref"], w_lo, w_hi))
     kb = [ui[f"wave.station.kappa.b{m}"] for m in range(n_basis)]
 
     def sea_at(i: int) -> dict:
@@ -561,7 +558,7 @@ def _build(hull, opt: NonlinearOptions, regular_wave: bool) -> NonlinearModel:
     p_def = np.array([v.start for v in params])
     gm_ref = float(ca.Function("nl_gm", [x, u, p], [gm_t])(np.zeros(7), u_def, p_def))
     dgm = pi["model.roll.wave_gm"] * (gm_t - gm_ref)
-    phc = _clamp(ph, -phi_max, phi_max)
+    phc = clamp(ph, -phi_max, phi_max)
     pot = 0.5 * (f_pi(phc) + f_pi(-phc))     # exactly even: GZ(0) = 0 to the last bit
     gz = ca.jacobian(pot, ph)
     # gradient of the GM potential m g dgm (1 - cos phi) from the stations' partials

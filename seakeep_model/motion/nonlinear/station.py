@@ -80,7 +80,8 @@ def cst_size(n_higher: int) -> int:
     return 6 + n_higher
 
 
-def _clamp(v, lo, hi):
+def clamp(v, lo, hi):
+    """v clamped to [lo, hi] (fmin of fmax: the clamp of the nonlinear model's expressions)."""
     return ca.fmin(ca.fmax(v, lo), hi)
 
 
@@ -107,7 +108,7 @@ def _smith(kc_, width, h, big_g, b_floor: float):
     """Smith factor of a section: the contour average F1/b of e^{-k D}, F1 = b e^{k'h} -
     k'G (k' = k cos(theta) = kc_, G its depth integral), clamped to [0, e^{k'h}]."""
     e_top = ca.exp(kc_ * h)
-    return _clamp((width * e_top - kc_ * big_g) / ca.fmax(width, b_floor), 0.0, e_top)
+    return clamp((width * e_top - kc_ * big_g) / ca.fmax(width, b_floor), 0.0, e_top)
 
 
 def _frozen_smith(n_k: int, n_higher: int, zs: float, b_floor: float,
@@ -253,7 +254,7 @@ def station_function(f_section: ca.Function, f_am: ca.Function, *, n_higher: int
             d_m, g_m, s_m = wave_k(kb[mb], k0 + mb)
             f_fk = f_fk + rho * g * kb[mb] * sea["zeta"][mb] * d_m * g_m
             v_w = v_w + d_m * s_m * (sea["vx"][mb] * s - sea["vz"][mb] * c)
-    mp_inf = f_am(i, _clamp(h, h_am[0], h_am[1]))
+    mp_inf = f_am(i, clamp(h, h_am[0], h_am[1]))
     mprime = mp_inf * kap
     bprime = mp_inf * bet * rad_on
     w_rel = zd * c - xi * thd + speed * s - v_w
